@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/Error.h"
+#include "core/VertexGradients.h"
 
 namespace ptvr {
 
@@ -81,6 +82,23 @@ void TetMesh::invalidate() {
   quality_.reset();
   convex_.reset();
   nonManifold_ = 0;
+  gradients_.clear();
+}
+
+const std::vector<glm::vec3>& TetMesh::vertexGradients(std::size_t array) const {
+  if (array >= arrays.size())
+    throw Error("TetMesh::vertexGradients: " + sourcePath + ": no array " + std::to_string(array));
+  for (auto& g : gradients_)
+    if (g.array == array) {
+      if (g.revision != arrays[array].revision || g.gradients.size() != positions.size()) {
+        g.gradients = computeVertexGradients(*this, arrays[array].values);
+        g.revision = arrays[array].revision;
+      }
+      return g.gradients;
+    }
+  gradients_.push_back({array, arrays[array].revision,
+                        computeVertexGradients(*this, arrays[array].values)});
+  return gradients_.back().gradients;
 }
 
 namespace {

@@ -30,6 +30,9 @@ inline constexpr std::int32_t kBoundary = -1;
 struct PointArray {
   std::string name;
   std::vector<float> values;  // one per vertex
+  // Bumped by whoever replaces `values` in place (time-series playback), so that what is
+  // keyed on (mesh, array) — uploads, per-cell ranges, gradients — sees the change.
+  std::uint64_t revision = 0;
 };
 
 struct ScalarRange {
@@ -94,6 +97,9 @@ public:
   // True when the boundary is one closed surface, convex at every boundary edge (with a
   // tolerance of 1e-6 of the bounds radius). O(F log F) in boundary faces.
   bool boundaryConvex() const;
+  // Per-vertex gradients of arrays[array] (core/VertexGradients.h), computed on first
+  // use and cached until the array's revision changes or invalidate().
+  const std::vector<glm::vec3>& vertexGradients(std::size_t array) const;
 
   // Drops every cached derived quantity (call after editing the primary data).
   void invalidate();
@@ -109,6 +115,12 @@ private:
   mutable std::optional<MeshQuality> quality_;
   mutable std::optional<bool> convex_;
   mutable std::size_t nonManifold_ = 0;
+  struct GradientCache {
+    std::size_t array = 0;
+    std::uint64_t revision = 0;
+    std::vector<glm::vec3> gradients;
+  };
+  mutable std::vector<GradientCache> gradients_;
 };
 
 // The three vertex slots of face f, ordered so that the face normal computed as

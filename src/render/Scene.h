@@ -2,8 +2,10 @@
 // What one frame shows: a mesh, the scalar array to map, a camera, a transfer function,
 // and the image size. Passed explicitly to every renderer; there is no global state.
 #include <cstddef>
+#include <vector>
 
 #include "core/Camera.h"
+#include "core/IsoSurface.h"
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
 
@@ -15,6 +17,12 @@ struct Scene {
   Camera camera;
   TransferFunction tf;
   int width = 512, height = 512;
+  // Iso-surfaces of the same array, any number, in any order (core/IsoSurface.h says how
+  // they are hit, shaded and composited). Renderers compute gradients
+  // (TetMesh::vertexGradients) only when there is at least one.
+  std::vector<IsoSurface> isoSurfaces;
+  bool volume = true;  // false: the iso-surfaces alone, no volume emission or absorption
+  Light light;
 };
 
 }  // namespace ptvr

@@ -3,3 +3,6 @@ ptvr_add_test(ptvr_core_camera_test LABELS cpu SOURCES CameraTest.cpp LIBS ptvr_
 ptvr_add_test(ptvr_core_transfer_function_test LABELS cpu SOURCES TransferFunctionTest.cpp
   LIBS ptvr_core)
 ptvr_add_test(ptvr_core_tet_mesh_test LABELS cpu SOURCES TetMeshTest.cpp LIBS ptvr_core)
+ptvr_add_test(ptvr_core_iso_surface_test LABELS cpu SOURCES IsoSurfaceTest.cpp LIBS ptvr_core)
+ptvr_add_test(ptvr_core_vertex_gradients_test LABELS cpu SOURCES VertexGradientsTest.cpp
+  LIBS ptvr_core)

@@ -1,0 +1,96 @@
+// --iso / --light parsing, the half-open crossing rule and Blinn–Phong shading against
+// hand-computed values.
+#include <gtest/gtest.h>
+
+#include "core/Error.h"
+#include "core/IsoSurface.h"
+
+using namespace ptvr;
+
+TEST(IsoSurfaceParse, ValuesColoursAndOpacities) {
+  const auto s = parseIsoSurfaces("--iso", "0.5, 2:red, -1e3:#00ff80:0.25,7::0.5");
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_DOUBLE_EQ(s[0].value, 0.5);
+  EXPECT_EQ(s[0].color, isoPaletteColor(0));
+  EXPECT_DOUBLE_EQ(s[0].opacity, 1.0);
+  EXPECT_EQ(s[1].color, glm::dvec3(1, 0, 0));
+  EXPECT_DOUBLE_EQ(s[2].value, -1000.0);
+  EXPECT_NEAR(s[2].color.g, 1.0, 1e-12);
+  EXPECT_NEAR(s[2].color.b, 128.0 / 255.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s[2].opacity, 0.25);
+  EXPECT_EQ(s[3].color, isoPaletteColor(3));
+  EXPECT_DOUBLE_EQ(s[3].opacity, 0.5);
+  EXPECT_TRUE(parseIsoSurfaces("--iso", "").empty());
+}
+
+TEST(IsoSurfaceParse, FormatRoundTrips) {
+  const auto s = parseIsoSurfaces("--iso", "0.125:#102030:0.5,3");
+  const auto t = parseIsoSurfaces("--iso", formatIsoSurfaces(s));
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_DOUBLE_EQ(t[0].value, 0.125);
+  EXPECT_NEAR(t[0].color.r, 16.0 / 255.0, 1e-12);
+  EXPECT_DOUBLE_EQ(t[0].opacity, 0.5);
+  EXPECT_DOUBLE_EQ(t[1].value, 3.0);
+}
+
+TEST(IsoSurfaceParse, ErrorsNameOptionAndItem) {
+  auto expectError = [](const std::string& text, const std::string& part) {
+    try {
+      parseIsoSurfaces("--iso", text);
+      FAIL() << "no error for '" << text << "'";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("--iso"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  expectError("0.5,abc", "item 2");
+  expectError("nan", "not a finite number");
+  expectError("1:purpleish", "colour");
+  expectError("1:red:2", "opacity");
+  expectError("1:red:0.5:9", "value[:colour[:opacity]]");
+  expectError("1,", "item 2");
+}
+
+TEST(LightParse, HeadlightPointAndMaterial) {
+  EXPECT_TRUE(parseLight("--light", "headlight").headlight);
+  const Light l = parseLight("--light", "1,2,3:0.1,0.6,0.2,16");
+  EXPECT_FALSE(l.headlight);
+  EXPECT_EQ(l.position, glm::dvec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(l.ambient, 0.1);
+  EXPECT_DOUBLE_EQ(l.shininess, 16);
+  EXPECT_THROW(parseLight("--light", "1,2"), Error);
+  EXPECT_THROW(parseLight("--light", "headlight:1,2,3"), Error);
+  EXPECT_THROW(parseLight("--light", "headlight:1,2,3,-1"), Error);
+}
+
+TEST(IsoCrossing, HalfOpenRule) {
+  EXPECT_TRUE(isoCrossed(0, 1, 0.5));
+  EXPECT_TRUE(isoCrossed(1, 0, 0.5));
+  // a vertex exactly at the value: counted on the side where the value is the lower end
+  EXPECT_FALSE(isoCrossed(0, 0.5, 0.5));
+  EXPECT_TRUE(isoCrossed(0.5, 1, 0.5));
+  EXPECT_TRUE(isoCrossed(1, 0.5, 0.5));   // descending onto the value: [0.5, 1) holds it
+  EXPECT_FALSE(isoCrossed(0.5, 0, 0.5));  // and leaving it downward does not: one hit
+  EXPECT_FALSE(isoCrossed(0.5, 0.5, 0.5));  // a cell lying in the surface
+  EXPECT_FALSE(isoCrossed(0, 1, 2));
+}
+
+TEST(IsoShade, BlinnPhongHeadOn) {
+  IsoSurface iso{0, {1, 0.5, 0.25}, 0.5};
+  Light light;
+  // normal, eye and light all along +z: diffuse 1, n·h = 1
+  const glm::dvec4 c = shadeIsoSurface(iso, light, {0, 0, 2}, {0, 0, 1}, {0, 0, 5});
+  const double k = light.ambient + light.diffuse;
+  EXPECT_NEAR(c.r, (1.0 * k + light.specular) * 0.5, 1e-12);
+  EXPECT_NEAR(c.g, (0.5 * k + light.specular) * 0.5, 1e-12);
+  EXPECT_NEAR(c.a, 0.5, 1e-12);
+  // two-sided: the opposite gradient shades the same
+  const glm::dvec4 d = shadeIsoSurface(iso, light, {0, 0, -2}, {0, 0, 1}, {0, 0, 5});
+  EXPECT_NEAR(glm::length(c - d), 0.0, 1e-12);
+  // light behind the surface: ambient only, no specular
+  const glm::dvec4 e = shadeIsoSurface(iso, light, {0, 0, 1}, {0, 0, 1}, {0, 0, -1});
+  EXPECT_NEAR(e.r, 1.0 * light.ambient * 0.5, 1e-12);
+  // zero gradient: the normal faces the viewer
+  const glm::dvec4 f = shadeIsoSurface(iso, light, {0, 0, 0}, {0, 0, 1}, {0, 0, 1});
+  EXPECT_NEAR(glm::length(c - f), 0.0, 1e-12);
+}
