@@ -124,6 +124,19 @@ void addViewOptions(CLI::App& app, ViewOptions& view) {
                  "mappers); default: bounds diagonal / cbrt(cells)")
       ->check(CLI::PositiveNumber)->group(tfg);
 
+  const char* isog = "Iso-surfaces";
+  app.add_option("--iso", view.iso.iso,
+                 "Iso-surfaces of the mapped array: v1[:colour[:opacity]],v2,... (any number; "
+                 "colour a name or #rrggbb, default from a palette; opacity in [0,1], default 1)")
+      ->group(isog);
+  app.add_option("--light", view.iso.light,
+                 "Light for the iso-surfaces: headlight (at the camera) or x,y,z (world "
+                 "position), optionally :ambient,diffuse,specular,shininess")
+      ->capture_default_str()->group(isog);
+  app.add_option("--volume", view.iso.volume,
+                 "on: the volume and the iso-surfaces; off: the iso-surfaces alone")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}))->group(isog);
+
   const char* out = "Output";
   app.add_option("--size", view.size, "Image size W,H")->capture_default_str()->group(out);
   app.add_option("--background", view.background, "Background r,g,b in [0,1] for PNG output")
@@ -244,6 +257,12 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
     cam.resetClippingRange(b);
   }
   scene.camera = cam;
+
+  scene.isoSurfaces = parseIsoSurfaces("--iso", view.iso.iso);
+  scene.light = parseLight("--light", view.iso.light);
+  scene.volume = view.iso.volume != "off";
+  if (!scene.volume && scene.isoSurfaces.empty())
+    throw Error("--volume off: there is nothing to draw without --iso");
   return scene;
 }
 

@@ -37,10 +37,17 @@ struct TfOptions {
   std::optional<double> unitDistance;
 };
 
+struct IsoOptions {
+  std::string iso;                  // --iso v1[:colour[:opacity]],…
+  std::string light = "headlight";  // --light
+  std::string volume = "on";        // --volume on|off (off: iso-surfaces only)
+};
+
 struct ViewOptions {
   MeshOptions mesh;
   CameraOptions camera;
   TfOptions tf;
+  IsoOptions iso;
   std::string size = "512,512";
   std::string renderer;  // filled with the default in addViewOptions
   RendererOptions rendererOptions;
