@@ -69,7 +69,12 @@ std::string variantKey(int nodeCount, const HaptConfig& config) {
 struct HaptRenderer::Gpu {
   std::unique_ptr<Context> context;
   GLVertexArray vao;
-  GLBuffer positions, scalars, tets, transfer;
+  GLBuffer positions, tets, transfer;
+  // Two scalar buffers: a new time step (PointArray::revision) goes into the one the last
+  // draw did not read; scalarSlot is the current one.
+  GLBuffer scalars[2];
+  int scalarSlot = 0;
+  std::uint64_t revision = 0;
   GLBuffer order;  // the uploaded order; never created when the sorter's order is on the GPU
   GLTexture psiTable;  // created on first use by HaptIntegration::PsiTable
   std::size_t transferBytes = 0;
@@ -148,6 +153,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
 
   // --- static data, once per mesh and array -------------------------------------------
   auto t0 = Clock::now();
+  std::size_t scalarBytes = 0;
   if (gpu.mesh != &mesh || gpu.array != scene.array || gpu.vertexCount != mesh.vertexCount() ||
       gpu.tetCount != mesh.cellCount()) {
     std::vector<glm::vec4> positions(mesh.vertexCount());
@@ -155,7 +161,12 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     gpu.positions = makeBuffer(positions.data(), positions.size() * sizeof(glm::vec4),
                                "hapt positions");
     const auto& values = mesh.arrays[scene.array].values;
-    gpu.scalars = makeBuffer(values.data(), values.size() * sizeof(float), "hapt scalars");
+    for (int k = 0; k < 2; ++k)
+      gpu.scalars[k] = makeBuffer(k == 0 ? values.data() : nullptr, values.size() * sizeof(float),
+                                  k == 0 ? "hapt scalars 0" : "hapt scalars 1");
+    gpu.scalarSlot = 0;
+    gpu.revision = mesh.arrays[scene.array].revision;
+    scalarBytes = values.size() * sizeof(float);
     static_assert(sizeof(Tet) == 16, "tets are uploaded as uvec4");
     gpu.tets = makeBuffer(mesh.tets.data(), mesh.tets.size() * sizeof(Tet), "hapt tets");
     if (!gpu.sorter->onGpu())
@@ -166,7 +177,20 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     gpu.tetCount = mesh.cellCount();
     gpu.rangesValid = gpu.visibleValid = gpu.orderValid = false;
     ++gpu.visibleVersion;
+  } else if (gpu.revision != mesh.arrays[scene.array].revision) {
+    // Same mesh and array, new values (a time step): only the scalars go up, into the
+    // buffer the last draw did not read, so the upload need not wait for that draw. The
+    // per-cell ranges are stale; the visible set is recomputed and, when it comes out the
+    // same, the last order stays valid.
+    const auto& values = mesh.arrays[scene.array].values;
+    gpu.scalarSlot ^= 1;
+    glNamedBufferSubData(gpu.scalars[gpu.scalarSlot].id(), 0,
+                         GLsizeiptr(values.size() * sizeof(float)), values.data());
+    gpu.revision = mesh.arrays[scene.array].revision;
+    scalarBytes = values.size() * sizeof(float);
+    gpu.rangesValid = gpu.visibleValid = false;
   }
+  stats.setCounter("scalar bytes uploaded", double(scalarBytes));
 
   // transfer function: std140 arrays of vec4 (x, τ, 0, 0) and (r, g, b, 0); the node
   // count is compiled into the shader variant. An empty one is one transparent node.
@@ -307,7 +331,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   glProgramUniform2f(program.id(), program.uniform("uRayOffset"), rayOffset.x, rayOffset.y);
 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboPositions, gpu.positions.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScalars, gpu.scalars.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScalars,
+                   gpu.scalars[gpu.scalarSlot].id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboTets, gpu.tets.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboOrder, orderBuffer);
   glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboParams, gpu.transfer.id());
@@ -347,7 +372,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   stats.setCounter("tets", double(mesh.cellCount()));
   // GPU memory this renderer holds: its buffers, the float framebuffer, the Psi table (not
   // the sorter's buffers).
-  std::size_t gpuBytes = bufferBytes(gpu.positions) + bufferBytes(gpu.scalars) +
+  std::size_t gpuBytes = bufferBytes(gpu.positions) + bufferBytes(gpu.scalars[0]) +
+                         bufferBytes(gpu.scalars[1]) +
                          bufferBytes(gpu.tets) + bufferBytes(gpu.order) + bufferBytes(gpu.transfer);
   gpuBytes += std::size_t(scene.width) * std::size_t(scene.height) *
               (gpu.framebuffer->format() == FloatFormat::RGBA32F ? 16u : 8u);

@@ -24,12 +24,15 @@
 // No re-sort when nothing changed: while the SortView (eye, direction, parallel), the
 // visible set and the mesh stay the same, the uploaded order is drawn again.
 //
+// A new time step on the same mesh and array (PointArray::revision changed) uploads only
+// the scalars, double-buffered; positions, cells and the sorter's preparation stay.
+//
 // Phases: "upload", "cull" (ranges and visible list when they are stale), "sort" (the
 // sorter's prepare() on a new mesh, sort(), the order upload), "draw" (glFinish'ed wall
 // time), "readback".
 // Counters: "tets", "gpu bytes", "sorter prepares" (1 on a frame that ran prepare(),
 // else 0), "order bytes uploaded" (0 when the order stays on the GPU or was reused),
-// "cells culled", "cells drawn", "sort skipped" (1 when the last order was reused or
+// "scalar bytes uploaded", "cells culled", "cells drawn", "sort skipped" (1 when the last order was reused or
 // there was nothing to sort). A note names the shader variant.
 #include <memory>
 #include <string>
