@@ -18,7 +18,7 @@ function(ptvr_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir core io gl image reference hapt sort bench cli viewer)
+foreach(dir core io gl image reference hapt sort iso stability play fuzz bench cli viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
