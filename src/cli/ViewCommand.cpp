@@ -27,7 +27,8 @@ Run addViewCommand(CLI::App& app) {
   const char* vg = "Viewer";
   cmd->add_option("--script", o->script,
                   "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, "
-                  "set tf|sorter|renderer|interp|integrate|opacity|moving VALUE, wait-frames N, "
+                  "set tf|sorter|renderer|interp|integrate|opacity|moving|iso|light|volume VALUE, "
+                  "wait-frames N, "
                   "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);
   cmd->add_flag("--camera-out", o->cameraOut,

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/IsoSurface.h"
 #include "core/JoinNames.h"
 
 namespace ptvr::viewer {
@@ -44,7 +45,8 @@ void expectArgs(const std::string& where, const std::vector<std::string>& w, std
 const std::vector<std::string>& scriptSetKeys() {
   static const std::vector<std::string> keys = {"tf",     "sorter",    "renderer",
                                                 "interp", "integrate", "opacity",
-                                                "moving"};
+                                                "moving", "iso",       "light",
+                                                "volume"};
   return keys;
 }
 
@@ -90,6 +92,12 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       if (!known) throw Error(act.where + ": set: unknown key '" + act.key + "'; valid: " + keys);
       if (act.key == "moving" && act.text != "on" && act.text != "off")
         throw Error(act.where + ": set moving: expected on or off, got '" + act.text + "'");
+      if (act.key == "volume" && act.text != "on" && act.text != "off")
+        throw Error(act.where + ": set volume: expected on or off, got '" + act.text + "'");
+      // iso and light are checked here, so a typo fails before the window opens; "none"
+      // removes every iso-surface.
+      if (act.key == "iso" && act.text != "none") parseIsoSurfaces(act.where + ": set iso", act.text);
+      if (act.key == "light") parseLight(act.where + ": set light", act.text);
       if (act.key == "opacity") {
         act.a = number(act.where, "set opacity", act.text);
         if (!(act.a > 0)) throw Error(act.where + ": set opacity: the scale must be positive, got " + act.text);

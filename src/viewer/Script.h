@@ -10,6 +10,9 @@
 //   set renderer NAME    renderer
 //   set interp|integrate VALUE   renderer mode
 //   set opacity F        opacity scale, F > 0
+//   set iso V1[:COLOUR[:OPACITY]],…   replace the iso-surfaces (the --iso syntax); none clears
+//   set light headlight|X,Y,Z[:A,D,S,N]   the iso-surfaces' light (the --light syntax)
+//   set volume on|off    draw the volume, or the iso-surfaces alone
 //   set moving on|off    act as if the camera were being dragged (renders at the
 //                        interactive scale) until off, which refines
 //   wait-frames N        draw N more frames before the next action

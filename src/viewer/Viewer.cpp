@@ -221,6 +221,15 @@ private:
     } else if (key == "opacity") {
       opacityScale_ = std::stod(value);
       applyTf();
+    } else if (key == "iso") {
+      scene_.isoSurfaces = value == "none" ? std::vector<IsoSurface>{} : parseIsoSurfaces("set iso", value);
+      scheduler_.invalidate();
+    } else if (key == "light") {
+      scene_.light = parseLight("set light", value);
+      scheduler_.invalidate();
+    } else if (key == "volume") {
+      scene_.volume = value != "off";
+      scheduler_.invalidate();
     }
   }
   void resetCamera() {
@@ -387,6 +396,8 @@ private:
     if (ImGui::Button("screenshot (s)")) runGuarded([&] { keyScreenshot(); });
     ImGui::PopItemWidth();
 
+    drawIsoPanel();
+
     if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::Text("%d x %d at scale %.2f%s", int(std::lround(scene_.width * lastScale_)),
                   int(std::lround(scene_.height * lastScale_)), lastScale_,
@@ -398,11 +409,98 @@ private:
       ImGui::Text("frames rendered %d (%d reduced), window frames %d", framesRendered_, reducedFrames_,
                   windowFrames_);
       ImGui::Text("cells %zu", scene_.mesh->cellCount());
+      if (ImGui::Button("count visibility violations")) runGuarded([&] { countViolations(); });
+      if (!violations_.empty()) ImGui::TextUnformatted(violations_.c_str());
     }
     if (showHelp_ && ImGui::CollapsingHeader("keys (h)", ImGuiTreeNodeFlags_DefaultOpen))
       ImGui::TextUnformatted(keyBindings().c_str());
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::End();
+  }
+  // Iso-surfaces: add, remove, drag the value; colour, opacity; the light; volume on/off.
+  void drawIsoPanel() {
+    if (!ImGui::CollapsingHeader("iso-surfaces")) return;
+    bool changed = false;
+    bool volume = scene_.volume;
+    if (ImGui::Checkbox("volume", &volume)) {
+      scene_.volume = volume;
+      changed = true;
+    }
+    const auto range = scene_.mesh->range(scene_.array);
+    const float speed = std::max(1e-6f, float(range.hi - range.lo) * 0.002f);
+    int remove = -1;
+    for (std::size_t i = 0; i < scene_.isoSurfaces.size(); ++i) {
+      IsoSurface& iso = scene_.isoSurfaces[i];
+      ImGui::PushID(int(i));
+      float value = float(iso.value);
+      ImGui::PushItemWidth(110);
+      if (ImGui::DragFloat("##value", &value, speed, range.lo, range.hi, "%.5g")) {
+        iso.value = value;
+        changed = true;
+      }
+      ImGui::SameLine();
+      float rgb[3] = {float(iso.color.r), float(iso.color.g), float(iso.color.b)};
+      if (ImGui::ColorEdit3("##colour", rgb, ImGuiColorEditFlags_NoInputs)) {
+        iso.color = {rgb[0], rgb[1], rgb[2]};
+        changed = true;
+      }
+      ImGui::SameLine();
+      float opacity = float(iso.opacity);
+      ImGui::PushItemWidth(70);
+      if (ImGui::SliderFloat("##opacity", &opacity, 0.f, 1.f, "a %.2f")) {
+        iso.opacity = opacity;
+        changed = true;
+      }
+      ImGui::PopItemWidth();
+      ImGui::PopItemWidth();
+      ImGui::SameLine();
+      if (ImGui::SmallButton("remove")) remove = int(i);
+      ImGui::PopID();
+    }
+    if (remove >= 0) {
+      scene_.isoSurfaces.erase(scene_.isoSurfaces.begin() + remove);
+      changed = true;
+    }
+    if (ImGui::Button("add iso-surface")) {
+      IsoSurface iso;
+      iso.value = 0.5 * (double(range.lo) + double(range.hi));
+      iso.color = isoPaletteColor(scene_.isoSurfaces.size());
+      scene_.isoSurfaces.push_back(iso);
+      changed = true;
+    }
+    bool head = scene_.light.headlight;
+    if (ImGui::Checkbox("headlight", &head)) {
+      scene_.light.headlight = head;
+      if (!head) scene_.light.position = scene_.camera.position;
+      changed = true;
+    }
+    if (!scene_.light.headlight) {
+      float p[3] = {float(scene_.light.position.x), float(scene_.light.position.y),
+                    float(scene_.light.position.z)};
+      const float step = std::max(1e-6f, float(scene_.mesh->bounds().radius()) * 0.01f);
+      if (ImGui::DragFloat3("light position", p, step)) {
+        scene_.light.position = {p[0], p[1], p[2]};
+        changed = true;
+      }
+      if (ImGui::Button("light at the camera")) {
+        scene_.light.position = scene_.camera.position;
+        changed = true;
+      }
+    }
+    if (scene_.isoSurfaces.empty() && !scene_.volume) ImGui::TextUnformatted("(nothing to draw)");
+    if (changed) scheduler_.invalidate();
+  }
+  void countViolations() {
+    const auto& entry = RendererRegistry::instance().entries().at(rendererName_);
+    if (!entry.usesSorter()) {
+      violations_ = "this renderer draws in no sorted order";
+      return;
+    }
+    const std::string name = rendererOptions_.sorter.empty() ? entry.defaultSorter : rendererOptions_.sorter;
+    const auto v = countSorterViolations(name, *scene_.mesh, sortViewFrom(scene_.camera));
+    violations_ = !v ? name + ": not counted (a GL sorter; it sorts the same centroid keys as radix)"
+                     : name + ": " + std::to_string(v->faces) + " interior faces in the wrong order" +
+                           (v->exact ? " (exact for this mesh and view)" : "");
   }
   // Panel edits that can fail (a renderer that cannot start) show the message instead
   // of ending the session.
@@ -513,9 +611,19 @@ private:
       throw Error(a.where + ": " + e.what());
     }
   }
+  // The view as CLI options: the camera and size, and the iso-surfaces, light and volume
+  // when they differ from the defaults (quoted for a POSIX shell).
   void printCamera() const {
-    std::cout << scene_.camera.toOptions() << " --size " << scene_.width << "," << scene_.height
-              << std::endl;
+    std::cout << scene_.camera.toOptions() << " --size " << scene_.width << "," << scene_.height;
+    if (!scene_.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene_.isoSurfaces) << "'";
+    if (!scene_.volume) std::cout << " --volume off";
+    if (!scene_.light.headlight) {
+      const auto& p = scene_.light.position;
+      std::cout << std::setprecision(17) << " --light " << p.x << "," << p.y << "," << p.z << ":"
+                << scene_.light.ambient << "," << scene_.light.diffuse << "," << scene_.light.specular
+                << "," << scene_.light.shininess;
+    }
+    std::cout << std::endl;
   }
 
   enum class Drag { None, Orbit, Pan, Zoom };
@@ -548,6 +656,7 @@ private:
   std::string pendingWindowShot_;
   bool quit_ = false, showHelp_ = false, scriptMoving_ = false;
   std::string message_;
+  std::string violations_;
 
   Drag drag_ = Drag::None;
   double cursorX_ = 0, cursorY_ = 0;

@@ -72,8 +72,14 @@ TEST(ScriptTest, ErrorsNameFileAndLine) {
             "s.txt:1: wait-frames: N must be a whole number in 0..1000000, got 1.5");
   EXPECT_EQ(errorOf("set colour red\n"),
             "s.txt:1: set: unknown key 'colour'; valid: tf, sorter, renderer, interp, integrate, "
-            "opacity, moving");
+            "opacity, moving, iso, light, volume");
   EXPECT_EQ(errorOf("set moving maybe\n"), "s.txt:1: set moving: expected on or off, got 'maybe'");
+  EXPECT_EQ(errorOf("set volume maybe\n"), "s.txt:1: set volume: expected on or off, got 'maybe'");
+  EXPECT_EQ(errorOf("set iso 0.5:mauve\n").rfind("s.txt:1: set iso: '0.5:mauve': item 1", 0), 0u)
+      << errorOf("set iso 0.5:mauve\n");
+  EXPECT_EQ(errorOf("set light 1,2\n").rfind("s.txt:1: set light: '1,2'", 0), 0u)
+      << errorOf("set light 1,2\n");
+  EXPECT_EQ(errorOf("set iso none\nset iso 0.2,0.4:red\nset light headlight\n"), "no error");
   EXPECT_EQ(errorOf("screenshot\n"), "s.txt:1: screenshot takes 1 argument: screenshot PATH");
   EXPECT_EQ(errorOf("quit now\n"), "s.txt:1: quit takes 0 arguments: quit");
 }

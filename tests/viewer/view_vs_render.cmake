@@ -1,6 +1,7 @@
 # The viewer's screenshot equals the headless `ptvr render` of the same view.
 # Runs `ptvr view` in a real GLFW window (under `xvfb-run -a` when DISPLAY is unset) with
-# a script that orbits, zooms, pans, changes the transfer function, takes a screenshot
+# a script that orbits, zooms, pans, changes the transfer function, adds two iso-surfaces
+# (camera-out prints them as --iso, so the headless render gets them too), takes a screenshot
 # (the renderer's image), a window shot (panel included) and prints the camera; then
 # renders that camera headless and compares.
 # Inputs: PTVR, SOURCE_DIR, OUT_DIR, MESH.
@@ -20,6 +21,7 @@ orbit 35 20
 zoom 1.25
 pan 0.05 -0.03
 set tf viridis
+set iso 0.35:orange:0.6,0.7
 orbit -10 15
 wait-frames 3
 screenshot ${shot}
