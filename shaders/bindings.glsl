@@ -10,10 +10,12 @@
 #define PTVR_BINDING_SSBO_KEYS 4        // sort keys
 #define PTVR_BINDING_SSBO_SCRATCH 5     // sorter ping-pong / temporary storage
 #define PTVR_BINDING_SSBO_COUNTERS 6    // per-frame counters (classes, triangles)
+#define PTVR_BINDING_SSBO_GRADIENTS 7   // scalar gradient per vertex, vec4 (iso-surface normals)
 
 // Uniform buffers (layout(std140, binding = ...) uniform)
 #define PTVR_BINDING_UBO_FRAME 0        // camera matrices, viewport, per-frame constants
 #define PTVR_BINDING_UBO_PARAMS 1       // renderer / transfer-function parameters
+#define PTVR_BINDING_UBO_ISO 2          // iso-surfaces: values (sorted), colours, opacities
 
 // Texture units (layout(binding = ...) uniform sampler*)
 #define PTVR_BINDING_TEX_TRANSFER 0     // transfer function, 1D RGBA (premultiplied colour, tau)

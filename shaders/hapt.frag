@@ -6,9 +6,23 @@
 // average-τ approximation (HAPT_INTEGRATE_LINEAR). Pieces are composited front to back;
 // the result is premultiplied for back-to-front `over` blending (ONE, ONE_MINUS_SRC_ALPHA).
 // Mirrors ptvr::ppi::integrateSegment (src/hapt/SegmentIntegration.cpp).
+//
+// Iso-surfaces (HAPT_ISO_COUNT > 0): the segment also stops at every iso-value it
+// crosses (isoCrossed's half-open rule), in ray order, and the shaded surface
+// (iso_shade.glsl, premultiplied) is composited between the volume in front of it and
+// the volume behind it. HAPT_NO_VOLUME: the surfaces alone. The hit is at
+// u = (v − s_front)/(s_back − s_front) along the segment: on the exact segment (its eye
+// space ends) with the gradient interpolated barycentrically there, or, on the HAPT fan,
+// at the interpolated depths with the front and back gradients mixed by u. Light: the
+// headlight is at the eye (perspective: toLight = toEye = −p; parallel: both the view
+// axis, +z); a point light at uIsoLight.xyz (eye space).
 #include "bindings.glsl"
 #include "hapt_psi.glsl"
+#include "hapt_iso.glsl"
 #include "hapt_transfer.glsl"
+#if HAPT_ISO_COUNT > 0
+#include "iso_shade.glsl"
+#endif
 
 layout(location = 0) out vec4 fragColor;
 
@@ -26,6 +40,13 @@ uniform bool uPerspective;
 uniform float uNear;
 uniform float uFar;
 
+#if HAPT_ISO_COUNT > 0
+uniform vec4 uIsoMaterial;  // ambient, diffuse, specular, shininess
+uniform vec4 uIsoLight;     // eye-space position, w = 1; w = 0: headlight
+flat in vec3 gGradient[4];
+vec3 exactFront, exactBack;  // the exact segment's ends (eye space)
+#endif
+
 vec3 haptExactSegment() {
   vec2 xy = gl_FragCoord.xy * uRayScale + uRayOffset;
   // t is the eye-space depth along the ray: rays start at the eye (perspective) or on the
@@ -42,6 +63,10 @@ vec3 haptExactSegment() {
   }
   if (!(t1 > t0)) return vec3(0.0);
   vec3 a = o + t0 * d, b = o + t1 * d;
+#if HAPT_ISO_COUNT > 0
+  exactFront = a;
+  exactBack = b;
+#endif
   return vec3(dot(gScalar.xyz, a) + gScalar.w, dot(gScalar.xyz, b) + gScalar.w,
               (t1 - t0) * length(d));
 }
@@ -52,6 +77,35 @@ vec3 haptSegment() { return haptExactSegment(); }
 flat in uint gExact;
 noperspective in vec3 gSegment;
 vec3 haptSegment() { return gExact != 0u ? haptExactSegment() : gSegment; }
+#endif
+
+#if HAPT_ISO_COUNT > 0
+#ifndef HAPT_EXACT
+noperspective in vec3 gGradientFront, gGradientBack;
+noperspective in vec2 gDepth;
+#endif
+
+// Premultiplied colour of surface i hit at u along the segment.
+vec4 haptIsoSurface(int i, float u) {
+  vec3 p, g;
+#ifndef HAPT_EXACT
+  if (gExact == 0u) {
+    float z = mix(gDepth.x, gDepth.y, u);
+    vec2 xy = gl_FragCoord.xy * uRayScale + uRayOffset;
+    p = uPerspective ? vec3(xy * -z, z) : vec3(xy, z);
+    g = mix(gGradientFront, gGradientBack, u);
+  } else
+#endif
+  {
+    p = mix(exactFront, exactBack, u);
+    g = vec3(0.0);
+    for (int f = 0; f < 4; ++f) g += (dot(gPlane[f].xyz, p) + gPlane[f].w) * gGradient[f];
+  }
+  vec3 toEye = uPerspective ? -p : vec3(0.0, 0.0, 1.0);
+  vec3 toLight = uIsoLight.w != 0.0 ? uIsoLight.xyz - p : toEye;
+  vec4 c = haptIsoColor(i);
+  return isoShade(c.rgb, c.a, uIsoMaterial, g, toEye, toLight);
+}
 #endif
 
 vec4 haptPiece(vec4 front, vec4 back, float len) {
@@ -82,11 +136,36 @@ void main() {
   int k = haptCountBelow(sf, ascending) - 1;
   float s0 = sf;
   vec4 acc = vec4(0.0);
-  for (int guard = 0; guard <= HAPT_NODE_COUNT; ++guard) {
+#if HAPT_ISO_COUNT > 0
+  // The next surface the ray meets: ascending the first value ≥ sf, descending the last
+  // one < sf; it is crossed while it is < sb (ascending) or ≥ sb (descending).
+  int j = haptIsoCountBelow(sf) - (ascending ? 0 : 1);
+  float perValue = sb != sf ? 1.0 / (sb - sf) : 0.0;
+#endif
+  for (int guard = 0; guard <= HAPT_NODE_COUNT + HAPT_ISO_COUNT; ++guard) {
+#ifdef HAPT_NO_VOLUME
+    float s1 = sb;
+#else
     float s1 = ascending ? min(sb, haptNodeX(k + 1)) : max(sb, haptNodeX(k));
+#endif
+#if HAPT_ISO_COUNT > 0
+    float v = haptIsoValue(j);
+    bool hit = ascending ? v < sb && v <= s1 : v >= sb && v >= s1;
+    if (hit) s1 = v;
+#endif
+#ifndef HAPT_NO_VOLUME
     float pieceLength = sb != sf ? abs(s1 - s0) * perScalar : len;
     vec4 piece = haptPiece(haptPieceValue(k, s0), haptPieceValue(k, s1), pieceLength);
     acc += (1.0 - acc.a) * piece;
+#endif
+#if HAPT_ISO_COUNT > 0
+    if (hit) {
+      acc += (1.0 - acc.a) * haptIsoSurface(j, (v - sf) * perValue);
+      j += ascending ? 1 : -1;
+      s0 = s1;
+      continue;
+    }
+#endif
     if (s1 == sb) break;
     s0 = s1;
     k += ascending ? 1 : -1;

@@ -15,8 +15,17 @@
 // that cross the near plane are not clipped away; cells with a vertex behind the eye
 // emit the screen rectangle of their near-clipped part instead. In hapt mode, cells that
 // cross the near plane take that same exact path (gExact = 1): never dropped.
+//
+// Iso-surfaces (HAPT_ISO_COUNT > 0, hapt_iso.glsl): cells whose scalar range holds an
+// iso-value are drawn even when transparent, and the vertex gradients (eye space) go to
+// the fragment stage. Exact path: flat, each divided by its face plane's value at its
+// vertex, so that Σ_f plane_f(p)·gGradient[f] is the barycentric interpolation at p.
+// HAPT fan: the gradient and eye depth at the front and back of the thick vertex's
+// segment (silhouette corners: the vertex's own), interpolated like the scalars.
+// HAPT_NO_VOLUME: only the cells that hold an iso-value are drawn.
 #include "bindings.glsl"
 #include "hapt_classify.glsl"
+#include "hapt_iso.glsl"
 #include "hapt_transfer.glsl"
 
 layout(points) in;
@@ -25,6 +34,9 @@ layout(triangle_strip, max_vertices = 12) out;
 layout(std430, binding = PTVR_BINDING_SSBO_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = PTVR_BINDING_SSBO_SCALARS) readonly buffer Scalars { float scalars[]; };
 layout(std430, binding = PTVR_BINDING_SSBO_TETS) readonly buffer Tets { uvec4 tets[]; };
+#if HAPT_ISO_COUNT > 0
+layout(std430, binding = PTVR_BINDING_SSBO_GRADIENTS) readonly buffer Gradients { vec4 gradients[]; };
+#endif
 
 // Mesh-local (float offsets from the mesh origin) to eye space; the translation to the
 // mesh origin is folded in on the CPU in double, so the GPU never sees large coordinates.
@@ -44,6 +56,15 @@ flat out vec4 gScalar;    // s(p) = dot(gScalar.xyz, p) + gScalar.w
 flat out uint gExact;             // 1: the fragment clips its own ray (gPlane, gScalar)
 noperspective out vec3 gSegment;  // front scalar, back scalar, thickness
 #endif
+#if HAPT_ISO_COUNT > 0
+flat out vec3 gGradient[4];  // vertex gradient / plane_f(vertex f), eye space (exact path)
+#ifndef HAPT_EXACT
+noperspective out vec3 gGradientFront, gGradientBack;  // eye space, HAPT fan
+noperspective out vec2 gDepth;  // eye-space z of the segment's front and back, HAPT fan
+#endif
+vec3 cellGradient[4];  // the vertex gradients in eye space
+vec3 exactGradient[4];
+#endif
 // This cell's flat outputs; written before every EmitVertex (outputs are undefined after it).
 vec4 cellPlane[4];
 vec4 cellScalar;
@@ -51,20 +72,33 @@ vec4 cellScalar;
 void writeCellOutputs() {
   for (int f = 0; f < 4; ++f) gPlane[f] = cellPlane[f];
   gScalar = cellScalar;
+#if HAPT_ISO_COUNT > 0
+  for (int f = 0; f < 4; ++f) gGradient[f] = exactGradient[f];
+#endif
 }
 
 // False when τ is 0 over the cell's whole scalar range [lo, hi]: then the emission is 0
 // too, the cell contributes nothing and is not drawn (transparent parts of the mesh cost
 // no triangles). τ is piecewise linear, so its maximum over [lo, hi] is at lo, at hi or
 // at a node inside.
+// With iso-surfaces, a cell whose range holds an iso-value is visible too; without the
+// volume (HAPT_NO_VOLUME) only those are.
 bool cellIsVisible(float s[4]) {
   float lo = min(min(s[0], s[1]), min(s[2], s[3]));
   float hi = max(max(s[0], s[1]), max(s[2], s[3]));
+#ifdef HAPT_NO_VOLUME
+  bool visible = false;
+#else
   float tauMax = max(haptPieceValue(haptCountBelow(lo, true) - 1, lo).a,
                      haptPieceValue(haptCountBelow(hi, false) - 1, hi).a);
   for (int i = 0; i < HAPT_NODE_COUNT; ++i)
     if (uXTau[i].x > lo && uXTau[i].x < hi) tauMax = max(tauMax, uXTau[i].y);
-  return tauMax > 0.0;
+  bool visible = tauMax > 0.0;
+#endif
+#if HAPT_ISO_COUNT > 0
+  visible = visible || haptIsoInRange(lo, hi);
+#endif
+  return visible;
 }
 
 // A point on the eye ray through `eye`, at depth D between the near and far planes.
@@ -76,6 +110,10 @@ void emitOnRay(vec3 eye) {
 #ifndef HAPT_EXACT
   gExact = 1u;
   gSegment = vec3(0.0);
+#if HAPT_ISO_COUNT > 0
+  gGradientFront = gGradientBack = vec3(0.0);
+  gDepth = vec2(0.0);
+#endif
 #endif
   EmitVertex();
 }
@@ -96,6 +134,11 @@ bool setExactCell(vec3 eye[4], float s[4]) {
   if (!(abs(det) > 1e-7 * scale * scale * scale)) return false;
   vec3 g = inverse(transpose(e)) * vec3(s[1] - s[0], s[2] - s[0], s[3] - s[0]);
   cellScalar = vec4(g, s[0] - dot(g, eye[0]));
+#if HAPT_ISO_COUNT > 0
+  // plane_f(p) / plane_f(vertex f) is p's barycentric weight of vertex f (> 0: not flat)
+  for (int f = 0; f < 4; ++f)
+    exactGradient[f] = cellGradient[f] / (dot(cellPlane[f].xyz, eye[f]) + cellPlane[f].w);
+#endif
   return true;
 }
 
@@ -132,6 +175,13 @@ void fetchCell(out vec3 eye[4], out float s[4]) {
     eye[k] = (uModelView * vec4(positions[t[k]].xyz, 1.0)).xyz;
     s[k] = scalars[t[k]];
   }
+#if HAPT_ISO_COUNT > 0
+  // The view is rigid, so a gradient turns with the rotation part only.
+  for (int k = 0; k < 4; ++k) {
+    cellGradient[k] = mat3(uModelView) * gradients[t[k]].xyz;
+    exactGradient[k] = vec3(0.0);
+  }
+#endif
 }
 
 #ifdef HAPT_EXACT
@@ -176,6 +226,28 @@ void main() {
 }
 
 #else
+#if HAPT_ISO_COUNT > 0
+// The vertex gradients' linear interpolant at p (a point in or on the cell); the cell's
+// mean gradient when the cell is flat.
+vec3 gradientAt(vec3 eye[4], vec3 p) {
+  mat3 e = mat3(eye[1] - eye[0], eye[2] - eye[0], eye[3] - eye[0]);
+  float det = determinant(e);
+  float scale = max(max(length(e[0]), length(e[1])), length(e[2]));
+  if (!(abs(det) > 1e-7 * scale * scale * scale))
+    return 0.25 * (cellGradient[0] + cellGradient[1] + cellGradient[2] + cellGradient[3]);
+  vec3 w = inverse(e) * (p - eye[0]);
+  return (1.0 - w.x - w.y - w.z) * cellGradient[0] + w.x * cellGradient[1] +
+         w.y * cellGradient[2] + w.z * cellGradient[3];
+}
+
+// The iso outputs of the next vertex: gradient and eye z at the front and back.
+void setIsoVertex(vec3 front, vec3 back, float frontZ, float backZ) {
+  gGradientFront = front;
+  gGradientBack = back;
+  gDepth = vec2(frontZ, backZ);
+}
+#endif
+
 void emitVertex(vec3 eye, vec3 segment) {
   gl_Position = uProjection * vec4(eye, 1.0);
   writeCellOutputs();
@@ -201,10 +273,22 @@ void main() {
   }
   HaptProjection r = haptClassify(eye, s, uPerspective);
   vec3 thick = vec3(r.frontScalar, r.backScalar, r.thickness);
+#if HAPT_ISO_COUNT > 0
+  vec3 frontGradient = gradientAt(eye, r.front), backGradient = gradientAt(eye, r.back);
+#endif
   for (int i = 0; i < r.kind; ++i) {
     int a = r.tri[i].x, b = r.tri[i].y;
+#if HAPT_ISO_COUNT > 0
+    setIsoVertex(frontGradient, backGradient, r.front.z, r.back.z);
+#endif
     emitVertex(r.front, thick);
+#if HAPT_ISO_COUNT > 0
+    setIsoVertex(cellGradient[a], cellGradient[a], eye[a].z, eye[a].z);
+#endif
     emitVertex(eye[a], vec3(s[a], s[a], 0.0));
+#if HAPT_ISO_COUNT > 0
+    setIsoVertex(cellGradient[b], cellGradient[b], eye[b].z, eye[b].z);
+#endif
     emitVertex(eye[b], vec3(s[b], s[b], 0.0));
     EndPrimitive();
   }

@@ -13,8 +13,10 @@ namespace ptvr::binding {
   X(SSBO_KEYS, ssboKeys, 4)               \
   X(SSBO_SCRATCH, ssboScratch, 5)         \
   X(SSBO_COUNTERS, ssboCounters, 6)       \
+  X(SSBO_GRADIENTS, ssboGradients, 7)     \
   X(UBO_FRAME, uboFrame, 0)               \
   X(UBO_PARAMS, uboParams, 1)             \
+  X(UBO_ISO, uboIso, 2)                   \
   X(TEX_TRANSFER, texTransfer, 0)         \
   X(TEX_PSI, texPsi, 1)                   \
   X(TEX_IMAGE, texImage, 2)

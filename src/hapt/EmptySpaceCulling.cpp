@@ -53,6 +53,25 @@ std::vector<std::uint32_t> visibleCells(const TransferFunction& tf,
   return cells;
 }
 
+bool intervalHoldsIso(std::span<const float> sortedIsoValues, float lo, float hi) {
+  // A NaN end holds everything (never cull what the shader would decide on).
+  if (!(lo <= hi)) return !sortedIsoValues.empty();
+  const auto it = std::lower_bound(sortedIsoValues.begin(), sortedIsoValues.end(), lo);
+  return it != sortedIsoValues.end() && *it <= hi;
+}
+
+std::vector<std::uint32_t> visibleCells(const TransferFunction& tf,
+                                        std::span<const ScalarRange> ranges,
+                                        std::span<const float> sortedIsoValues, bool volume) {
+  if (volume && sortedIsoValues.empty()) return visibleCells(tf, ranges);
+  std::vector<std::uint32_t> cells;
+  for (std::size_t c = 0; c < ranges.size(); ++c)
+    if ((volume && intervalHasOpacity(tf, ranges[c].lo, ranges[c].hi)) ||
+        intervalHoldsIso(sortedIsoValues, ranges[c].lo, ranges[c].hi))
+      cells.push_back(std::uint32_t(c));
+  return cells;
+}
+
 bool sameOpacityCurve(const TransferFunction& a, const TransferFunction& b) {
   const auto& na = a.nodes();
   const auto& nb = b.nodes();

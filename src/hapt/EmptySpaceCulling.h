@@ -8,6 +8,12 @@
 //
 // shaders/hapt.geom (cellIsVisible) makes the same test per cell on the GPU; culling on
 // the CPU only spares the sort, the upload and the geometry stage those cells.
+//
+// Iso-surfaces: a cell whose range holds an iso-value may show a surface, so it is never
+// culled; the test is the closed interval lo ≤ v ≤ hi (conservative: the half-open
+// crossing rule of core/IsoSurface.h never hits a cell outside it). Values are compared
+// as the GPU sees them, in float. Without the volume (Scene::volume false) only such
+// cells are kept.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -38,5 +44,14 @@ std::vector<std::uint32_t> visibleCells(const TransferFunction& tf,
 // True when the two functions have the same opacity curve (same node x and opacity, in
 // order): the visible list depends on nothing else.
 bool sameOpacityCurve(const TransferFunction& a, const TransferFunction& b);
+
+// True when some value of `sortedIsoValues` (ascending) lies in [lo, hi]. O(log n).
+bool intervalHoldsIso(std::span<const float> sortedIsoValues, float lo, float hi);
+
+// The cells that can contribute to the image: those with nonzero opacity (when `volume`)
+// and those whose range holds an iso-value. Ids in increasing order.
+std::vector<std::uint32_t> visibleCells(const TransferFunction& tf,
+                                        std::span<const ScalarRange> ranges,
+                                        std::span<const float> sortedIsoValues, bool volume);
 
 }  // namespace ptvr

@@ -54,14 +54,32 @@ bool sameView(const SortView& a, const SortView& b) {
   return a.eye == b.eye && a.direction == b.direction && a.parallel == b.parallel;
 }
 
+// What the scene asks of the shader beyond the renderer's configuration.
+struct SceneVariant {
+  int nodeCount = 0;
+  int isoCount = 0;     // HAPT_ISO_COUNT; 0: no iso code at all
+  bool volume = true;   // false: HAPT_NO_VOLUME
+};
+
 // The shader variant's name (the program cache key, and the note in FrameStats).
-std::string variantKey(int nodeCount, const HaptConfig& config) {
+std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
   const bool exact = config.interpolation == HaptInterpolation::Exact;
   const bool linear = config.integration == HaptIntegration::Linear;
   const bool table = config.integration == HaptIntegration::PsiTable;
-  return std::to_string(nodeCount) + (exact ? " exact" : " hapt") +
+  return std::to_string(v.nodeCount) + (exact ? " exact" : " hapt") +
          (linear ? " linear" : table ? " table" : " ppi") +
+         (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) : std::string()) +
+         (v.volume ? "" : " no-volume") +
          (config.constantFragment ? " constant-fragment" : "");
+}
+
+// The iso-surfaces as the shaders read them (shaders/hapt_iso.glsl): sorted by value, ties
+// in the scene's order (stable), so the fragment stage meets them in ray order.
+std::vector<IsoSurface> sortedIsoSurfaces(const std::vector<IsoSurface>& surfaces) {
+  std::vector<IsoSurface> sorted = surfaces;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const IsoSurface& a, const IsoSurface& b) { return a.value < b.value; });
+  return sorted;
 }
 
 }  // namespace
@@ -70,6 +88,13 @@ struct HaptRenderer::Gpu {
   std::unique_ptr<Context> context;
   GLVertexArray vao;
   GLBuffer positions, tets, transfer;
+  // Iso-surfaces only: the vertex gradients (vec4 per vertex) of (gradientMesh,
+  // gradientArray, gradientRevision), and the sorted values and colours (std140).
+  GLBuffer gradients, iso;
+  const TetMesh* gradientMesh = nullptr;
+  std::size_t gradientArray = 0, gradientVertexCount = 0;
+  std::uint64_t gradientRevision = 0;
+  std::size_t isoBytes = 0;
   // Two scalar buffers: a new time step (PointArray::revision) goes into the one the last
   // draw did not read; scalarSlot is the current one.
   GLBuffer scalars[2];
@@ -93,6 +118,8 @@ struct HaptRenderer::Gpu {
   bool rangesValid = false;
   std::vector<std::uint32_t> visible;
   TransferFunction visibleTf;
+  std::vector<float> visibleIso;  // sorted, as the GPU compares them
+  bool visibleVolume = true;
   bool visibleValid = false;
   std::uint64_t visibleVersion = 0;
   // The order the last sort left in the order buffer, for this view and visible set.
@@ -100,18 +127,20 @@ struct HaptRenderer::Gpu {
   SortView orderView;
   std::uint64_t orderVersion = 0;
 
-  const Program& program(int nodeCount, const HaptConfig& config) {
+  const Program& program(const SceneVariant& variant, const HaptConfig& config) {
     const bool exact = config.interpolation == HaptInterpolation::Exact;
     const bool linear = config.integration == HaptIntegration::Linear;
     const bool table = config.integration == HaptIntegration::PsiTable;
-    const std::string key = variantKey(nodeCount, config);
+    const std::string key = variantKey(variant, config);
     auto it = programs.find(key);
     if (it != programs.end()) return it->second;
     ProgramDesc desc;
     desc.vertex = "hapt.vert";
     desc.geometry = "hapt.geom";
     desc.fragment = "hapt.frag";
-    desc.defines = {"HAPT_NODE_COUNT " + std::to_string(nodeCount)};
+    desc.defines = {"HAPT_NODE_COUNT " + std::to_string(variant.nodeCount)};
+    if (variant.isoCount > 0) desc.defines.push_back("HAPT_ISO_COUNT " + std::to_string(variant.isoCount));
+    if (!variant.volume) desc.defines.push_back("HAPT_NO_VOLUME");
     if (exact) desc.defines.push_back("HAPT_EXACT");
     if (linear) desc.defines.push_back("HAPT_INTEGRATE_LINEAR");
     if (table) desc.defines.push_back("HAPT_PSI_TABLE");
@@ -214,9 +243,50 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     gpu.transferBytes = transferBytes;
   }
   glNamedBufferSubData(gpu.transfer.id(), 0, GLsizeiptr(transferBytes), transfer.data());
+
+  // iso-surfaces: gradients once per mesh, array and revision; values and colours per
+  // frame (std140 arrays of vec4 (v, 0, 0, 0) and (r, g, b, opacity), count in the variant)
+  const std::vector<IsoSurface> iso = sortedIsoSurfaces(scene.isoSurfaces);
+  const SceneVariant variant{nodeCount, int(iso.size()), scene.volume};
+  std::size_t gradientBytes = 0;
+  if (!iso.empty()) {
+    const auto& array = mesh.arrays[scene.array];
+    if (!gpu.gradients || gpu.gradientMesh != &mesh || gpu.gradientArray != scene.array ||
+        gpu.gradientVertexCount != mesh.vertexCount() || gpu.gradientRevision != array.revision) {
+      const std::vector<glm::vec3>& g = mesh.vertexGradients(scene.array);
+      std::vector<glm::vec4> padded(g.size());
+      for (std::size_t v = 0; v < g.size(); ++v) padded[v] = glm::vec4(g[v], 0.f);
+      gradientBytes = padded.size() * sizeof(glm::vec4);
+      if (gpu.gradients && bufferBytes(gpu.gradients) == std::max<std::size_t>(gradientBytes, 16))
+        glNamedBufferSubData(gpu.gradients.id(), 0, GLsizeiptr(gradientBytes), padded.data());
+      else
+        gpu.gradients = makeBuffer(padded.data(), gradientBytes, "hapt gradients");
+      gpu.gradientMesh = &mesh;
+      gpu.gradientArray = scene.array;
+      gpu.gradientVertexCount = mesh.vertexCount();
+      gpu.gradientRevision = array.revision;
+    }
+    const std::size_t isoBytes = iso.size() * 2 * sizeof(glm::vec4);
+    if (isoBytes > std::size_t(maxBlock))
+      throw Error("HaptRenderer::render: --iso: " + std::to_string(iso.size()) +
+                  " iso-surfaces; this GL allows " + std::to_string(maxBlock / 32));
+    std::vector<glm::vec4> table(iso.size() * 2, glm::vec4(0.f));
+    for (std::size_t i = 0; i < iso.size(); ++i) {
+      table[i] = glm::vec4(float(iso[i].value), 0.f, 0.f, 0.f);
+      table[iso.size() + i] = glm::vec4(glm::vec3(iso[i].color), float(iso[i].opacity));
+    }
+    if (gpu.isoBytes != isoBytes) {
+      gpu.iso = makeBuffer(nullptr, isoBytes, "hapt iso-surfaces");
+      gpu.isoBytes = isoBytes;
+    }
+    glNamedBufferSubData(gpu.iso.id(), 0, GLsizeiptr(isoBytes), table.data());
+  }
+  stats.setCounter("iso surfaces", double(iso.size()));
+  stats.setCounter("gradient bytes uploaded", double(gradientBytes));
   stats.addPhase("upload", secondsSince(t0));
 
-  // --- empty-space culling: O(cells) when the mesh, array or opacity curve changed -------
+  // --- empty-space culling: O(cells) when the mesh, array, opacity curve, iso-values or
+  // the volume switch changed ------------------------------------------------------------
   t0 = Clock::now();
   std::span<const std::uint32_t> subset;  // the cells to sort; empty: all of them
   std::size_t drawCount = mesh.cellCount();
@@ -225,14 +295,19 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       gpu.ranges = cellScalarRanges(mesh, mesh.arrays[scene.array].values);
       gpu.rangesValid = true;
     }
-    if (!gpu.visibleValid || !sameOpacityCurve(gpu.visibleTf, scene.tf)) {
-      std::vector<std::uint32_t> visible = visibleCells(scene.tf, gpu.ranges);
-      // A new curve that leaves the same cells visible keeps the last order usable.
+    std::vector<float> isoValues(iso.size());
+    for (std::size_t i = 0; i < iso.size(); ++i) isoValues[i] = float(iso[i].value);
+    if (!gpu.visibleValid || !sameOpacityCurve(gpu.visibleTf, scene.tf) ||
+        gpu.visibleIso != isoValues || gpu.visibleVolume != scene.volume) {
+      std::vector<std::uint32_t> visible = visibleCells(scene.tf, gpu.ranges, isoValues, scene.volume);
+      // A change that leaves the same cells visible keeps the last order usable.
       if (!gpu.visibleValid || visible != gpu.visible) {
         gpu.visible = std::move(visible);
         ++gpu.visibleVersion;
       }
       gpu.visibleTf = scene.tf;
+      gpu.visibleIso = std::move(isoValues);
+      gpu.visibleVolume = scene.volume;
       gpu.visibleValid = true;
     }
     drawCount = gpu.visible.size();
@@ -313,12 +388,14 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const glm::vec2 rayScale(2.0 / (double(scene.width) * projectionD[0][0]),
                            2.0 / (double(scene.height) * projectionD[1][1]));
   const glm::vec2 rayOffset(-1.0 / projectionD[0][0], -1.0 / projectionD[1][1]);
-  const Program& program = gpu.program(nodeCount, config_);
-  stats.notes.push_back("shader variant: hapt [" + variantKey(nodeCount, config_) + "]");
+  const Program& program = gpu.program(variant, config_);
+  stats.notes.push_back("shader variant: hapt [" + variantKey(variant, config_) + "]");
   if (config_.cull)
     stats.notes.push_back("cull: " + std::to_string(mesh.cellCount() - drawCount) + " of " +
                           std::to_string(mesh.cellCount()) +
-                          " cells have zero opacity over their scalar range");
+                          (iso.empty() ? std::string(" cells have zero opacity over their scalar range")
+                           : scene.volume ? std::string(" cells have zero opacity and no iso-value over their scalar range")
+                                          : std::string(" cells hold no iso-value (volume off)")));
   program.use();
   glProgramUniformMatrix4fv(program.id(), program.uniform("uModelView"), 1, GL_FALSE,
                             glm::value_ptr(mv));
@@ -336,6 +413,18 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboTets, gpu.tets.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboOrder, orderBuffer);
   glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboParams, gpu.transfer.id());
+  if (!iso.empty()) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboGradients, gpu.gradients.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboIso, gpu.iso.id());
+    const Light& light = scene.light;
+    glProgramUniform4f(program.id(), program.uniform("uIsoMaterial"), float(light.ambient),
+                       float(light.diffuse), float(light.specular), float(light.shininess));
+    // A point light goes to eye space in double (world coordinates may be large); the
+    // headlight is at the eye (hapt.frag says how, for both projections).
+    const glm::dvec4 lightEye = camera.viewMatrix() * glm::dvec4(light.position, 1.0);
+    glProgramUniform4f(program.id(), program.uniform("uIsoLight"), float(lightEye.x),
+                       float(lightEye.y), float(lightEye.z), light.headlight ? 0.f : 1.f);
+  }
   if (config_.integration == HaptIntegration::PsiTable) {
     if (!gpu.psiTable) {
       const ppi::PsiTable table(512);
@@ -374,7 +463,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   // the sorter's buffers).
   std::size_t gpuBytes = bufferBytes(gpu.positions) + bufferBytes(gpu.scalars[0]) +
                          bufferBytes(gpu.scalars[1]) +
-                         bufferBytes(gpu.tets) + bufferBytes(gpu.order) + bufferBytes(gpu.transfer);
+                         bufferBytes(gpu.tets) + bufferBytes(gpu.order) + bufferBytes(gpu.transfer) +
+                         bufferBytes(gpu.gradients) + bufferBytes(gpu.iso);
   gpuBytes += std::size_t(scene.width) * std::size_t(scene.height) *
               (gpu.framebuffer->format() == FloatFormat::RGBA32F ? 16u : 8u);
   if (gpu.psiTable) gpuBytes += std::size_t(512) * 512 * sizeof(float);

@@ -27,13 +27,25 @@
 // A new time step on the same mesh and array (PointArray::revision changed) uploads only
 // the scalars, double-buffered; positions, cells and the sorter's preparation stay.
 //
+// Iso-surfaces (Scene::isoSurfaces, core/IsoSurface.h): the segment stops at each
+// iso-value it crosses, in ray order, and the shaded surface is composited between the
+// volume pieces (shaders/hapt.frag). The count is compiled into the variant
+// (HAPT_ISO_COUNT); a scene without iso-values gets the plain variant, binds no gradients
+// and computes none. The vertex gradients (TetMesh::vertexGradients) go up once per mesh,
+// array and revision. Scene::volume false: variant HAPT_NO_VOLUME, the surfaces alone.
+// Culling keeps every cell whose range holds an iso-value (and, volume off, only those);
+// the visible set is recomputed when the opacity curve, the iso-values or the volume
+// switch change. Headlight: at the eye (parallel projection: toEye = toLight = the
+// reversed view direction); a point light is taken to eye space.
+//
 // Phases: "upload", "cull" (ranges and visible list when they are stale), "sort" (the
 // sorter's prepare() on a new mesh, sort(), the order upload), "draw" (glFinish'ed wall
 // time), "readback".
 // Counters: "tets", "gpu bytes", "sorter prepares" (1 on a frame that ran prepare(),
 // else 0), "order bytes uploaded" (0 when the order stays on the GPU or was reused),
 // "scalar bytes uploaded", "cells culled", "cells drawn", "sort skipped" (1 when the last order was reused or
-// there was nothing to sort). A note names the shader variant.
+// there was nothing to sort), "iso surfaces", "gradient bytes uploaded". A note names
+// the shader variant ("... iso N", "... no-volume").
 #include <memory>
 #include <string>
 

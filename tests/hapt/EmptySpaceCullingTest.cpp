@@ -3,6 +3,7 @@
 // positive somewhere iff one of its end limits is, so these samples decide exactly).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -125,6 +126,42 @@ TEST(EmptySpaceCullingTest, OpacityCurveIgnoresColourAndUnitDistance) {
   const TransferFunction c({{0, glm::dvec3(0), 0.0}, {1, glm::dvec3(1), 0.5}}, 1.0);
   EXPECT_TRUE(sameOpacityCurve(a, b));
   EXPECT_FALSE(sameOpacityCurve(a, c));
+}
+
+// The closed interval test against a linear scan, values and ends on a grid of eighths so
+// that values exactly at an end are common.
+TEST(EmptySpaceCullingTest, IntervalHoldsIsoMatchesLinearScan) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> count(0, 5), grid(0, 8);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<float> iso(std::size_t(count(rng)));
+    for (auto& v : iso) v = 0.125f * float(grid(rng));
+    std::sort(iso.begin(), iso.end());
+    float lo = 0.125f * float(grid(rng)), hi = 0.125f * float(grid(rng));
+    if (lo > hi) std::swap(lo, hi);
+    bool want = false;
+    for (float v : iso) want = want || (lo <= v && v <= hi);
+    ASSERT_EQ(intervalHoldsIso(iso, lo, hi), want) << trial << " [" << lo << ", " << hi << "]";
+  }
+  const std::vector<float> one = {0.5f};
+  EXPECT_TRUE(intervalHoldsIso(one, 0.5f, 0.5f));  // a cell lying in the surface: kept
+  EXPECT_TRUE(intervalHoldsIso(one, std::nanf(""), 1.f));
+  EXPECT_FALSE(intervalHoldsIso({}, 0.f, 1.f));
+}
+
+// Iso-values keep transparent cells that hold them; without the volume only those stay.
+TEST(EmptySpaceCullingTest, IsoValuesKeepTheirCells) {
+  const std::vector<ScalarRange> ranges = {{0.f, 0.3f}, {0.1f, 0.9f}, {0.3f, 0.4f}, {0.6f, 0.8f}};
+  const TransferFunction peak({{0, glm::dvec3(1), 0.0}, {0.5, glm::dvec3(1), 0.0},
+                               {0.6, glm::dvec3(1), 1.0}, {0.7, glm::dvec3(1), 0.0}});
+  const std::vector<float> none, iso = {0.3f};
+  using Ids = std::vector<std::uint32_t>;
+  EXPECT_EQ(visibleCells(peak, ranges, none, true), (Ids{1, 3}));
+  EXPECT_EQ(visibleCells(peak, ranges, iso, true), (Ids{0, 1, 2, 3}));
+  EXPECT_EQ(visibleCells(peak, ranges, iso, false), (Ids{0, 1, 2}));
+  EXPECT_EQ(visibleCells(peak, ranges, none, false), Ids{});
+  const std::vector<float> outside = {-1.f, 2.f};
+  EXPECT_EQ(visibleCells(peak, ranges, outside, true), (Ids{1, 3}));
 }
 
 }  // namespace
