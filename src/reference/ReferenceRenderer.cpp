@@ -60,7 +60,8 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
     throw Error("reference: image size " + std::to_string(scene.width) + "x" +
                 std::to_string(scene.height) + " is empty");
   auto t0 = std::chrono::steady_clock::now();
-  const reference::TetRayCaster caster(*scene.mesh, scene.array, scene.tf);
+  const reference::TetRayCaster caster(*scene.mesh, scene.array, scene.tf,
+                                       {scene.isoSurfaces, scene.light, scene.volume});
   stats.addPhase("prepare", secondsSince(t0));
 
   t0 = std::chrono::steady_clock::now();
@@ -98,6 +99,7 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
   stats.setCounter("walk step limits", double(total.stepLimits));
   stats.setCounter("skipped entries", double(total.skippedEntries));
   stats.setCounter("skipped boundary faces", double(caster.skippedBoundaryFaces()));
+  stats.setCounter("iso hits", double(total.isoHits));
   stats.setCounter("threads", double(threads));
   if (total.stepLimits > 0 || total.skippedEntries > 0)
     stats.notes.push_back("reference: " + std::to_string(total.stepLimits) +

@@ -1,7 +1,8 @@
 #pragma once
 // The exact CPU reference renderer ("--renderer reference"): one ray per pixel centre
 // through TetRayCaster, OpenMP over 16×16 image tiles. What `ptvr bench` measures the GL
-// renderers against.
+// renderers against. Draws the scene's iso-surfaces (exact hit on each cell segment,
+// barycentric vertex gradient, core/IsoSurface.h's shading) and honours Scene::volume.
 #include <memory>
 #include <string>
 
@@ -15,7 +16,7 @@ public:
   std::string name() const override { return "reference"; }
   // Phases: "prepare" (BVH over the boundary), "trace". Counters: rays, cell segments,
   // pieces, boundary entries, boundary re-entries, walk fallbacks, walk step limits,
-  // skipped entries, skipped boundary faces.
+  // skipped entries, skipped boundary faces, iso hits.
   ImageRGBA render(const Scene& scene, FrameStats& stats) override;
 
 private:

@@ -62,7 +62,8 @@ void orientFlatCellFaces(std::vector<BoundaryTriangle>& tris, std::vector<char>&
 
 }  // namespace
 
-TetRayCaster::TetRayCaster(const TetMesh& mesh, std::size_t array, const TransferFunction& tf)
+TetRayCaster::TetRayCaster(const TetMesh& mesh, std::size_t array, const TransferFunction& tf,
+                           const IsoSettings& iso)
     : mesh_(mesh), table_(tf) {
   if (array >= mesh.arrays.size())
     throw Error("reference: " + (mesh.sourcePath.empty() ? "<memory>" : mesh.sourcePath) +
@@ -105,12 +106,74 @@ TetRayCaster::TetRayCaster(const TetMesh& mesh, std::size_t array, const Transfe
   bvh_ = BoundaryBvh(std::move(tris), positions_);
   maxSteps_ = mesh.cellCount() + 64;
   lengthScale_ = std::max(mesh.bounds().radius(), 1e-300);
+
+  drawVolume_ = iso.volume && !table_.empty();
+  if (iso.surfaces.empty()) return;  // no gradients without surfaces
+  surfaces_ = iso.surfaces;
+  std::stable_sort(surfaces_.begin(), surfaces_.end(),
+                   [](const IsoSurface& a, const IsoSurface& b) { return a.value < b.value; });
+  for (const auto& sf : surfaces_) isoValues_.push_back(sf.value);
+  const auto& g = mesh.vertexGradients(array);
+  gradients_.assign(g.begin(), g.end());
+  light_ = iso.light;
+  lightLocal_ = light_.position - mesh.origin;
+}
+
+bool TetRayCaster::crossesSurface(double s0, double s1) const {
+  if (isoValues_.empty()) return false;
+  const double lo = std::min(s0, s1), hi = std::max(s0, s1);
+  const auto first = std::lower_bound(isoValues_.begin(), isoValues_.end(), lo);
+  return first != isoValues_.end() && *first < hi;
+}
+
+void TetRayCaster::crossSurfaces(const Tet& cell, const double bIn[4], const double bOut[4],
+                                 double t0, double t1, double s0, double s1, const glm::dvec3& o,
+                                 const glm::dvec3& d, double tNear, double tFar,
+                                 RayAccumulator& acc, TraceCounters& counters) const {
+  // Every value v with min <= v < max, in the order the ray meets them: by u, and equal
+  // values in the scene's order (their index in the stable sort).
+  const double lo = std::min(s0, s1), hi = std::max(s0, s1);
+  const std::size_t first =
+      std::size_t(std::lower_bound(isoValues_.begin(), isoValues_.end(), lo) - isoValues_.begin());
+  const std::size_t last =
+      std::size_t(std::lower_bound(isoValues_.begin(), isoValues_.end(), hi) - isoValues_.begin());
+  thread_local std::vector<std::pair<double, std::size_t>> hits;
+  hits.clear();
+  const double inv = 1.0 / (s1 - s0);
+  for (std::size_t i = first; i < last; ++i) hits.emplace_back((isoValues_[i] - s0) * inv, i);
+  std::sort(hits.begin(), hits.end());
+
+  const double len = t1 - t0;
+  const double ta = std::max(t0, tNear), tb = std::min(t1, tFar);
+  auto scalarAt = [&](double t) { return len > 0 ? s0 + (s1 - s0) * ((t - t0) / len) : s0; };
+  double tPrev = ta, sPrev = scalarAt(ta);
+  for (const auto& [u, i] : hits) {
+    const double t = t0 + u * len;
+    if (t < tNear) continue;
+    if (t > tFar) break;
+    const double v = isoValues_[i];
+    if (drawVolume_ && t > tPrev) table_.integrate(t - tPrev, sPrev, v, acc);
+    tPrev = std::max(tPrev, t);
+    sPrev = v;
+    // The gradient interpolated at the hit: barycentric coordinates are affine along the
+    // segment, so they are those of its ends mixed by u.
+    glm::dvec3 gradient(0.0);
+    for (int k = 0; k < 4; ++k) gradient += ((1 - u) * bIn[k] + u * bOut[k]) * gradients_[cell[k]];
+    // The eye is on the ray behind the hit (perspective: the camera position; parallel:
+    // along −direction of projection), so toward the eye is −d either way.
+    const glm::dvec3 toEye = -d;
+    const glm::dvec3 toLight = light_.headlight ? toEye : lightLocal_ - (o + t * d);
+    acc.addSurface(shadeIsoSurface(surfaces_[i], light_, gradient, toEye, toLight));
+    ++counters.isoHits;
+    if (acc.transmittance < kOpaque) return;
+  }
+  if (drawVolume_ && tb > tPrev) table_.integrate(tb - tPrev, sPrev, scalarAt(tb), acc);
 }
 
 glm::dvec4 TetRayCaster::trace(const Ray& ray, TraceCounters& counters) const {
   ++counters.rays;
   RayAccumulator acc;
-  if (table_.empty() || !(ray.tFar > ray.tNear)) return glm::dvec4(0.0);
+  if ((!drawVolume_ && surfaces_.empty()) || !(ray.tFar > ray.tNear)) return glm::dvec4(0.0);
   const glm::dvec3 d = ray.direction;
   // Measure t from the point of the line nearest the mesh centre (the local origin): the
   // edge tests' cross products then stay small even for a camera far away. Lengths, and
@@ -225,7 +288,31 @@ double TetRayCaster::walk(const BoundaryHit& entry, const glm::dvec3& o, const g
     ++counters.segments;
     // The part of [t0, t1] inside [tNear, tFar]; the scalar is linear in t on the segment.
     const double ta = std::max(t0, tNear), tb = std::min(t1, tFar);
-    if (tb > ta) {
+    if (crossesSurface(s0, s1) && tb >= ta) {
+      // Barycentric coordinates of the ends from the same edge tests that gave t and s:
+      // the entry face's tests carry the entry sign, the exit face's the exit sign.
+      double bIn[4] = {0, 0, 0, 0}, bOut[4] = {0, 0, 0, 0};
+      const auto si = faceSlots(fin);
+      const double v0 = std::max(0.0, -sg * faces[fin].bc.value);
+      const double v1 = std::max(0.0, -sg * faces[fin].ca.value);
+      const double v2 = std::max(0.0, -sg * faces[fin].ab.value);
+      const double v = v0 + v1 + v2;
+      if (v > 0) {
+        bIn[si[0]] = v0 / v;
+        bIn[si[1]] = v1 / v;
+        bIn[si[2]] = v2 / v;
+      } else {
+        bIn[si[0]] = bIn[si[1]] = bIn[si[2]] = 1.0 / 3.0;
+      }
+      if (w > 0) {
+        bOut[s[0]] = w0 / w;
+        bOut[s[1]] = w1 / w;
+        bOut[s[2]] = w2 / w;
+      } else {
+        std::copy(bIn, bIn + 4, bOut);
+      }
+      crossSurfaces(g, bIn, bOut, t0, t1, s0, s1, o, d, tNear, tFar, acc, counters);
+    } else if (drawVolume_ && tb > ta) {
       const double len = t1 - t0;
       const double sa = s0 + (s1 - s0) * ((ta - t0) / len);
       const double sb = s0 + (s1 - s0) * ((tb - t0) / len);

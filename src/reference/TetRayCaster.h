@@ -2,7 +2,10 @@
 // The exact ray caster behind the reference renderer: for one ray, finds every boundary
 // entry (BoundaryBvh), walks the tetrahedra through face adjacency from each entry until
 // the ray leaves the mesh, and integrates every cell segment exactly (TransferSegments.h)
-// between the ray's tNear and tFar. Thread-safe after construction (trace is const).
+// between the ray's tNear and tFar. Iso-surfaces (core/IsoSurface.h) are hit exactly on
+// the cell segment: the segment is split at each hit, the volume in front integrated, the
+// shaded surface composited, then the volume behind. Thread-safe after construction
+// (trace is const).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -11,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/Camera.h"
+#include "core/IsoSurface.h"
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
 #include "reference/BoundaryBvh.h"
@@ -27,6 +31,7 @@ struct TraceCounters {
   std::uint64_t fallbacks = 0;     // cells where no face passed the exact exit test
   std::uint64_t stepLimits = 0;    // walks stopped by the step limit (a loop)
   std::uint64_t skippedEntries = 0;  // entries behind the point a previous walk reached
+  std::uint64_t isoHits = 0;       // iso-surface points composited
 
   TraceCounters& operator+=(const TraceCounters& o) {
     rays += o.rays;
@@ -37,14 +42,24 @@ struct TraceCounters {
     fallbacks += o.fallbacks;
     stepLimits += o.stepLimits;
     skippedEntries += o.skippedEntries;
+    isoHits += o.isoHits;
     return *this;
   }
+};
+
+// What the caster draws besides the volume (Scene's isoSurfaces, light and volume).
+struct IsoSettings {
+  std::vector<IsoSurface> surfaces;  // any number, any order; equal values keep this order
+  Light light;
+  bool volume = true;  // false: the surfaces alone, no volume emission or absorption
 };
 
 class TetRayCaster {
 public:
   // Keeps a reference to `mesh`; `array` indexes mesh.arrays. Call from one thread.
-  TetRayCaster(const TetMesh& mesh, std::size_t array, const TransferFunction& tf);
+  // Vertex gradients (TetMesh::vertexGradients) are taken only when there are surfaces.
+  TetRayCaster(const TetMesh& mesh, std::size_t array, const TransferFunction& tf,
+               const IsoSettings& iso = {});
 
   // Premultiplied RGBA of the ray (world coordinates, unit direction) over [tNear, tFar].
   glm::dvec4 trace(const Ray& ray, TraceCounters& counters) const;
@@ -59,6 +74,16 @@ private:
   double walk(const BoundaryHit& entry, const glm::dvec3& o, const glm::dvec3& d, double tNear,
               double tFar, RayAccumulator& acc, TraceCounters& counters) const;
 
+  // The cell segment [t0, t1] (scalar s0 → s1, clipped to [tNear, tFar]) that crosses at
+  // least one surface: volume and surfaces composited in ray order. bIn / bOut are the
+  // barycentric coordinates (over the cell's slots) of the segment's ends.
+  void crossSurfaces(const Tet& cell, const double bIn[4], const double bOut[4], double t0,
+                     double t1, double s0, double s1, const glm::dvec3& o, const glm::dvec3& d,
+                     double tNear, double tFar, RayAccumulator& acc,
+                     TraceCounters& counters) const;
+  // True when s0 → s1 crosses some surface value (core/IsoSurface.h's half-open rule).
+  bool crossesSurface(double s0, double s1) const;
+
   const TetMesh& mesh_;
   std::vector<glm::dvec3> positions_;  // local (origin-relative) coordinates
   std::vector<double> scalars_;
@@ -68,6 +93,13 @@ private:
   std::size_t skippedBoundaryFaces_ = 0;
   std::size_t maxSteps_ = 0;
   double lengthScale_ = 1;
+  bool drawVolume_ = true;
+  // Surfaces sorted by value (stable); isoValues_[i] = surfaces_[i].value.
+  std::vector<IsoSurface> surfaces_;
+  std::vector<double> isoValues_;
+  std::vector<glm::dvec3> gradients_;  // per vertex, world units; empty without surfaces
+  Light light_;
+  glm::dvec3 lightLocal_{0.0};  // the point light in local (origin-relative) coordinates
 };
 
 }  // namespace ptvr::reference

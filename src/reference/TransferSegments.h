@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "core/TransferFunction.h"
 #include "reference/SegmentIntegral.h"
@@ -26,6 +27,11 @@ struct RayAccumulator {
     rgb += transmittance * p.rgb;
     transmittance *= p.transmittance;
     ++pieces;
+  }
+  // A premultiplied surface (rgb·opacity, opacity), as from shadeIsoSurface().
+  void addSurface(const glm::dvec4& c) {
+    rgb += transmittance * glm::dvec3(c);
+    transmittance *= 1.0 - c.a;
   }
   double alpha() const { return 1.0 - transmittance; }
 };
