@@ -3,7 +3,9 @@
 // operation for operation; tests/hapt/HaptShaderGLTest.cpp runs both on one table of
 // inputs. Read the derivation there.
 
-const float HAPT_MAX_DEPTH = 1e30;
+// Inputs are capped at 1e37: a + b and 2·|b − a| stay finite and Ψ ≥ 1e-37 stays a
+// normal float (GPUs flush denormals), as ppi::psiFloat.
+const float HAPT_MAX_DEPTH = 1e37;
 
 float haptSanitise(float x) { return x > 0.0 ? min(x, HAPT_MAX_DEPTH) : 0.0; }
 
@@ -52,8 +54,10 @@ float haptDawson(float x) {
 
 // Taylor series around a = b = 0 for c ≤ 0.5 (h = (b − a)/2): the polynomial of total
 // degree 8 with coefficients (−1)^(i+j)/(i!·j!·(i+2j+1)) of aⁱhʲ, nested Horner form.
-float haptPsiSeries(float a, float h) {
-  float p0 = 1.0 + a * (-0.5 + a * (0.166666672 + a * (-0.0416666679 + a * (0.00833333377 + a * (-0.00138888892 + a * (0.000198412701 + a * (-2.48015876e-05 + a * (2.75573188e-06))))))));
+// Returned without its constant term 1 (Ψ − 1), so that 1 − Ψ and Ψ − ζ keep their
+// relative precision when a and b are tiny.
+float haptPsiSeriesMinusOne(float a, float h) {
+  float p0 = a * (-0.5 + a * (0.166666672 + a * (-0.0416666679 + a * (0.00833333377 + a * (-0.00138888892 + a * (0.000198412701 + a * (-2.48015876e-05 + a * (2.75573188e-06))))))));
   float p1 = -0.333333343 + a * (0.25 + a * (-0.100000001 + a * (0.027777778 + a * (-0.00595238106 + a * (0.00104166672 + a * (-0.000154320995 + a * (1.9841269e-05)))))));
   float p2 = 0.100000001 + a * (-0.0833333358 + a * (0.0357142873 + a * (-0.010416667 + a * (0.00231481483 + a * (-0.000416666677 + a * (6.3131316e-05))))));
   float p3 = -0.0238095243 + a * (0.020833334 + a * (-0.00925925933 + a * (0.00277777785 + a * (-0.000631313131 + a * (0.000115740739)))));
@@ -63,6 +67,16 @@ float haptPsiSeries(float a, float h) {
   float p7 = -1.32275136e-05 + a * (1.24007938e-05);
   float p8 = 1.45891693e-06;
   return p0 + h * (p1 + h * (p2 + h * (p3 + h * (p4 + h * (p5 + h * (p6 + h * (p7 + h * p8)))))));
+}
+
+float haptPsiSeries(float a, float h) { return 1.0 + haptPsiSeriesMinusOne(a, h); }
+
+// 1 − exp(−c) for c ≥ 0 without cancellation (GLSL has no expm1): Taylor series below 0.1
+// (truncation c⁷/5040, ≤ 2e-10 relative there), 1 − exp(−c) above (≤ 1.3e-6 relative).
+float haptOneMinusExp(float c) {
+  if (c < 0.1)
+    return c * (1.0 - c * (0.5 - c * (0.166666667 - c * (0.0416666667 - c * (0.00833333333 - c * 0.00138888889)))));
+  return 1.0 - exp(-c);
 }
 
 // Ψ(a, b), a and b the front and back optical depths; clamped into [ζ, 1].
@@ -104,12 +118,32 @@ float haptPsiLookup(float a, float b) {
 #define HAPT_PSI haptPsi
 #endif
 
+// The segment's weights 1 − Ψ (front colour), Ψ − ζ (back colour) and α = 1 − ζ, each
+// accurate relative to its own size: at small depths 1 − Ψ and Ψ − ζ come from the series
+// without its constant term and α from haptOneMinusExp, never as differences of numbers
+// near 1 (those lose everything below 6e-8 and bias the sum of 10⁴ thin cells).
+// Mirrors ppi::segmentWeightsFloat.
+vec3 haptSegmentWeights(float a, float b) {
+  a = haptSanitise(a);
+  b = haptSanitise(b);
+  float c = 0.5 * (a + b);
+  float alpha = haptOneMinusExp(c);
+#ifdef HAPT_PSI_TABLE
+  float p = haptPsiLookup(a, b);
+  return vec3(clamp(1.0 - p, 0.0, alpha), clamp(p - exp(-c), 0.0, alpha), alpha);
+#else
+  if (c <= 0.5) {
+    float s1 = haptPsiSeriesMinusOne(a, 0.5 * (b - a));  // Ψ − 1
+    return vec3(clamp(-s1, 0.0, alpha), clamp(s1 + alpha, 0.0, alpha), alpha);
+  }
+  float p = haptPsi(a, b);
+  return vec3(1.0 - p, p - exp(-c), alpha);
+#endif
+}
+
 // Premultiplied colour and opacity of a segment of `len` with linear τ and colour.
 vec4 haptLinearSegment(vec3 colourFront, vec3 colourBack, float tauFront, float tauBack,
                        float len) {
-  float a = max(tauFront, 0.0) * len;
-  float b = max(tauBack, 0.0) * len;
-  float zeta = exp(-0.5 * (a + b));
-  float p = HAPT_PSI(a, b);
-  return vec4(colourFront * (1.0 - p) + colourBack * (p - zeta), 1.0 - zeta);
+  vec3 w = haptSegmentWeights(max(tauFront, 0.0) * len, max(tauBack, 0.0) * len);
+  return vec4(colourFront * w.x + colourBack * w.y, w.z);
 }

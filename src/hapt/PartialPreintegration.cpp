@@ -9,18 +9,23 @@ namespace {
 
 constexpr double kSqrtPi = 1.7724538509055159;
 constexpr double kInvSqrtPi = 0.5641895835477563;
-// Inputs are capped here: big enough to make ζ = 0 and Ψ ≈ 1/x, small enough that
-// a + b and 2·|b − a| stay finite in float.
-constexpr double kMaxDepth = 1e30;
+// Inputs are capped here: far beyond ζ = 0 (where Ψ ≈ 1/x or √(π/(2x))), small enough
+// that a + b and 2·|b − a| stay finite and Ψ ≥ 1/cap stays a normal number (double:
+// 1e300; float: 1e37, FLT_MAX is 3.4e38 and FLT_MIN 1.2e-38, and GPUs flush denormals).
+// A cap of 1e30 in double used to give Ψ(1e37, 0) = 1e-30 instead of 1e-37 (issue 7).
+constexpr double kMaxDepth = 1e300;
+constexpr float kMaxDepthFloat = 1e37f;
 
 double sanitise(double x) { return x > 0.0 ? std::min(x, kMaxDepth) : 0.0; }
-float sanitise(float x) { return x > 0.f ? std::min(x, float(kMaxDepth)) : 0.f; }
+float sanitise(float x) { return x > 0.f ? std::min(x, kMaxDepthFloat) : 0.f; }
 
 // Taylor series of Ψ around a = b = 0, for c = (a + b)/2 ≤ 0.5 (so a ≤ 1, |h| ≤ 0.5):
 //   Ψ = Σₙ (−1)ⁿ/n! Iₙ,  Iₙ = ∫₀¹ uⁿ (a + h·u)ⁿ du = Σₖ C(n,k) a^(n−k) h^k / (n + k + 1)
 // with h = (b − a)/2. The n-th term is at most cⁿ/n!; kTerms bounds the truncation error
 // (0.5¹⁷/17! ≈ 2e-20).
-template <class T, int kTerms>
+// kFrom = 1 leaves out the constant term 1 (Ψ − 1, for 1 − Ψ and Ψ − ζ without
+// cancellation).
+template <class T, int kTerms, int kFrom = 0>
 T psiSeries(T a, T h) {
   T apow[kTerms + 1], hpow[kTerms + 1];
   apow[0] = hpow[0] = T(1);
@@ -37,7 +42,7 @@ T psiSeries(T a, T h) {
       integral += binomial * apow[n - k] * hpow[k] / T(n + k + 1);
       binomial = binomial * T(n - k) / T(k + 1);
     }
-    sum += signOverFactorial * integral;
+    if (n >= kFrom) sum += signOverFactorial * integral;
     signOverFactorial = -signOverFactorial / T(n + 1);
   }
   return sum;
@@ -47,8 +52,9 @@ T psiSeries(T a, T h) {
 // as a polynomial in a and h with the coefficients (−1)^(i+j)/(i!·j!·(i+2j+1)) of aⁱhʲ
 // rounded to float (what the GLSL reads), in nested Horner form: no arrays and no
 // divisions, which matters in a fragment shader.
-float psiSeriesFloat(float a, float h) {
-  const float p0 = 1.0f + a * (-0.5f + a * (0.166666672f + a * (-0.0416666679f + a * (0.00833333377f + a * (-0.00138888892f + a * (0.000198412701f + a * (-2.48015876e-05f + a * (2.75573188e-06f))))))));
+// Returned without its constant term (Ψ − 1), as haptPsiSeriesMinusOne.
+float psiSeriesMinusOneFloat(float a, float h) {
+  const float p0 = a * (-0.5f + a * (0.166666672f + a * (-0.0416666679f + a * (0.00833333377f + a * (-0.00138888892f + a * (0.000198412701f + a * (-2.48015876e-05f + a * (2.75573188e-06f))))))));
   const float p1 = -0.333333343f + a * (0.25f + a * (-0.100000001f + a * (0.027777778f + a * (-0.00595238106f + a * (0.00104166672f + a * (-0.000154320995f + a * (1.9841269e-05f)))))));
   const float p2 = 0.100000001f + a * (-0.0833333358f + a * (0.0357142873f + a * (-0.010416667f + a * (0.00231481483f + a * (-0.000416666677f + a * (6.3131316e-05f))))));
   const float p3 = -0.0238095243f + a * (0.020833334f + a * (-0.00925925933f + a * (0.00277777785f + a * (-0.000631313131f + a * (0.000115740739f)))));
@@ -59,6 +65,8 @@ float psiSeriesFloat(float a, float h) {
   const float p8 = 1.45891693e-06f;
   return p0 + h * (p1 + h * (p2 + h * (p3 + h * (p4 + h * (p5 + h * (p6 + h * (p7 + h * p8)))))));
 }
+
+float psiSeriesFloat(float a, float h) { return 1.0f + psiSeriesMinusOneFloat(a, h); }
 
 }  // namespace
 
@@ -206,15 +214,42 @@ float psiFloat(float a, float b) {
   return std::clamp(r, zeta, 1.f);
 }
 
+float oneMinusExpFloat(float c) {
+  if (c < 0.1f)
+    return c * (1.f - c * (0.5f - c * (0.166666667f - c * (0.0416666667f - c * (0.00833333333f - c * 0.00138888889f)))));
+  return 1.f - std::exp(-c);
+}
+
+SegmentWeightsFloat segmentWeightsFloat(float a, float b) {
+  a = sanitise(a);
+  b = sanitise(b);
+  const float c = 0.5f * (a + b);
+  const float alpha = oneMinusExpFloat(c);
+  if (c <= 0.5f) {
+    const float s1 = psiSeriesMinusOneFloat(a, 0.5f * (b - a));  // Ψ − 1
+    return {std::clamp(-s1, 0.f, alpha), std::clamp(s1 + alpha, 0.f, alpha), alpha};
+  }
+  const float p = psiFloat(a, b);
+  return {1.f - p, p - std::exp(-c), alpha};
+}
+
 SegmentColor integrateLinearSegment(const glm::dvec3& colourFront, const glm::dvec3& colourBack,
                                     double tauFront, double tauBack, double length) {
   const double a = std::max(tauFront, 0.0) * std::max(length, 0.0);
   const double b = std::max(tauBack, 0.0) * std::max(length, 0.0);
-  const double zeta = std::exp(-0.5 * (a + b));
-  const double p = psi(a, b);
+  const double c = 0.5 * (a + b);
   SegmentColor out;
-  out.rgb = colourFront * (1.0 - p) + colourBack * (p - zeta);
-  out.alpha = -std::expm1(-0.5 * (a + b));
+  out.alpha = -std::expm1(-c);
+  if (c <= 0.5) {
+    // 1 − Ψ and Ψ − ζ from the series without its constant term: relative precision
+    // also when a and b are tiny (1 − Ψ computed as a difference loses it below ~1e-8)
+    const double s1 = psiSeries<double, 16, 1>(a, 0.5 * (b - a));  // Ψ − 1
+    out.rgb = colourFront * std::clamp(-s1, 0.0, out.alpha) +
+              colourBack * std::clamp(s1 + out.alpha, 0.0, out.alpha);
+    return out;
+  }
+  const double p = psi(a, b);
+  out.rgb = colourFront * (1.0 - p) + colourBack * (p - std::exp(-c));
   return out;
 }
 

@@ -43,11 +43,25 @@ float dawsonFloat(float x);
 
 // --- Ψ ------------------------------------------------------------------------------------
 // Ψ(a, b) for a, b ≥ 0 (front and back optical depths of the segment). NaN or negative
-// inputs count as 0, +∞ and values above 1e30 as 1e30; the result is finite and clamped
-// into [ζ, 1]. Relative error ≤ 1e-12 over the tested range (see tests/hapt).
+// inputs count as 0, +∞ and values above 1e300 as 1e300; the result is finite and clamped
+// into [ζ, 1]. Relative error ≤ 1e-12 over the tested range (tests/hapt), measured
+// ≤ 5.1e-14 from 0 to 1e300 (tests/stability/PsiStabilityTest.cpp).
 double psi(double a, double b);
-// Same in float, mirroring shaders/hapt_psi.glsl; relative error ≤ 1e-5 (tested).
+// Same in float, mirroring shaders/hapt_psi.glsl; inputs capped at 1e37 (so Ψ ≥ 1e-37
+// stays normal); relative error ≤ 1e-5 (tested), measured ≤ 1.6e-6 up to the cap.
 float psiFloat(float a, float b);
+
+// 1 − exp(−c) in float without cancellation (series below 0.1), as haptOneMinusExp.
+float oneMinusExpFloat(float c);
+// The weights of a segment in float, as shaders/hapt_psi.glsl's haptSegmentWeights (and so
+// haptLinearSegment) computes them: I = C_f·oneMinusPsi + C_b·psiMinusZeta, α = alpha.
+// Each is accurate relative to its own size, also for tiny a and b (measured ≤ 3e-6,
+// tests/stability): 1 − Ψ and Ψ − ζ from the series without its constant term, α from
+// oneMinusExpFloat, never as differences of numbers near 1.
+struct SegmentWeightsFloat {
+  float oneMinusPsi, psiMinusZeta, alpha;
+};
+SegmentWeightsFloat segmentWeightsFloat(float a, float b);
 
 // The premultiplied colour and opacity of one linear segment.
 struct SegmentColor {

@@ -159,7 +159,7 @@ TEST(PartialPreintegration, PsiWithinBoundsAndFinite) {
       const float pf = psiFloat(float(a), float(b));
       ASSERT_TRUE(std::isfinite(p)) << a << " " << b;
       ASSERT_TRUE(std::isfinite(pf)) << a << " " << b;
-      const double sa = a > 0 ? std::min(a, 1e30) : 0, sb = b > 0 ? std::min(b, 1e30) : 0;
+      const double sa = a > 0 ? std::min(a, 1e300) : 0, sb = b > 0 ? std::min(b, 1e300) : 0;
       const double zeta = std::exp(-(sa + sb) / 2);
       EXPECT_GE(p, zeta) << a << " " << b;
       EXPECT_LE(p, 1.0) << a << " " << b;
