@@ -99,8 +99,8 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
   } else if (key == "array") {
     view.mesh.array = string(w, key, v);
   } else if (key == "time_step") {
-    if (!v.is_number_integer() || v.get<long long>() < 0)
-      throw Error(w.at(key) + ": expected a whole number >= 0");
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1'000'000'000)
+      throw Error(w.at(key) + ": expected a whole number in 0..1000000000");
     view.mesh.timeStep = v.get<int>();
   } else if (key == "tf") {
     const std::string tf = string(w, key, v);
@@ -157,6 +157,8 @@ std::vector<BenchScene> parseSceneFileText(const std::string& text, const std::s
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
+    throw Error(source + ": not valid JSON: " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number that overflows a double (1e999)
     throw Error(source + ": not valid JSON: " + e.what());
   }
   const json* scenes = &doc;

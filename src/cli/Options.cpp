@@ -84,6 +84,11 @@ void addMeshOptions(CLI::App& app, MeshOptions& mesh) {
   app.add_option("--array", mesh.array, "Point scalar array to map (default: the first one)");
   app.add_option("--time-step", mesh.timeStep, "Time step to load from multi-step files")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--sanitize", mesh.sanitize,
+               "Repair bad input instead of refusing it: drop cells using vertices with NaN/Inf "
+               "coordinates or values, merge coincident vertices with equal values, drop cells "
+               "that repeat a vertex or duplicate another, remove unused vertices (counts in "
+               "`ptvr info`'s reader notes)");
 }
 
 void addViewOptions(CLI::App& app, ViewOptions& view) {
@@ -187,6 +192,7 @@ TetMesh loadMesh(const MeshOptions& mesh) {
   ro.format = mesh.format;
   ro.qFile = mesh.qFile;
   ro.timeStep = mesh.timeStep;
+  ro.sanitize = mesh.sanitize;
   if (!mesh.array.empty()) ro.arrays = {mesh.array};
   return readMesh(mesh.path, ro);
 }
@@ -231,6 +237,14 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   // Camera: explicit position/focal point/view-up replace the reset view; azimuth,
   // elevation (+ orthogonalize) and zoom then apply in vtkCamera's order.
   const auto& c = view.camera;
+  for (const auto& [option, value] : {std::pair{"--azimuth", c.azimuth}, std::pair{"--elevation", c.elevation},
+                                      std::pair{"--zoom", c.zoom}})
+    if (!std::isfinite(value)) throw Error(std::string(option) + ": the value is not a finite number");
+  if (!(c.zoom > 0)) throw Error("--zoom: " + std::to_string(c.zoom) + " must be positive");
+  if (c.viewAngle && !(*c.viewAngle > 0 && *c.viewAngle < 180))
+    throw Error("--view-angle: must lie in (0, 180) degrees");
+  if (c.parallelScale && !(std::isfinite(*c.parallelScale) && *c.parallelScale > 0))
+    throw Error("--parallel-scale: must be a positive finite number");
   Camera cam = Camera::reset(b, double(scene.width) / double(scene.height));
   if (c.position) cam.position = parseVec3("--camera-position", *c.position);
   if (c.focalPoint) cam.focalPoint = parseVec3("--focal-point", *c.focalPoint);

@@ -22,6 +22,7 @@ struct MeshOptions {
   std::string format;
   std::string array;
   int timeStep = 0;
+  bool sanitize = false;  // --sanitize: repair what can be repaired (ReadOptions::sanitize)
 };
 
 struct CameraOptions {
@@ -56,7 +57,8 @@ struct ViewOptions {
   bool stats = false;
 };
 
-// Adds the mesh positional argument and its options (--q, --format, --array, --time-step).
+// Adds the mesh positional argument and its options (--q, --format, --array, --time-step,
+// --sanitize).
 void addMeshOptions(CLI::App& app, MeshOptions& mesh);
 // Adds every shared render option (camera, TF, size, renderer, backend, ...).
 void addViewOptions(CLI::App& app, ViewOptions& view);

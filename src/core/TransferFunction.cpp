@@ -348,11 +348,17 @@ void TransferFunction::rescale(double newLo, double newHi) {
     return;
   }
   const double scale = (newHi - newLo) / (oldHi - oldLo);
+  // Ranges near the double limit (a hostile file's ±1e308) overflow the differences:
+  // interpolate with halves there instead, so no node becomes inf - inf = NaN.
+  const bool huge = !std::isfinite(newHi - newLo) || !std::isfinite(oldHi - oldLo);
   for (auto& n : nodes_) {
+    double x = newLo + (n.x - oldLo) * scale;
+    if (huge) {
+      const double t = (0.5 * n.x - 0.5 * oldLo) / (0.5 * oldHi - 0.5 * oldLo);
+      x = newLo * (1.0 - t) + newHi * t;
+    }
     // The ends land exactly on the new ends; the clamp keeps rounding inside them.
-    n.x = n.x == oldLo   ? newLo
-          : n.x == oldHi ? newHi
-                         : std::clamp(newLo + (n.x - oldLo) * scale, newLo, newHi);
+    n.x = n.x == oldLo ? newLo : n.x == oldHi ? newHi : std::clamp(x, newLo, newHi);
   }
 }
 
@@ -364,7 +370,9 @@ glm::dvec4 TransferFunction::evaluate(double s) const {
   if (it == nodes_.end()) return {nodes_.back().rgb, nodes_.back().opacity};
   const Node& a = *(it - 1);
   const Node& b = *it;
-  const double t = (s - a.x) / (b.x - a.x);
+  const double width = b.x - a.x;
+  const double t = std::isfinite(width) ? (s - a.x) / width
+                                        : (0.5 * s - 0.5 * a.x) / (0.5 * b.x - 0.5 * a.x);  // |x| near 1e308
   return {a.rgb + t * (b.rgb - a.rgb), a.opacity + t * (b.opacity - a.opacity)};
 }
 

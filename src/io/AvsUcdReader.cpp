@@ -1,11 +1,13 @@
 #include "io/AvsUcdReader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <unordered_map>
 
 #include "core/Error.h"
+#include "io/InputChecks.h"
 #include "io/LineScanner.h"
 #include "io/NumberFormat.h"
 #include "io/VtkMeshReader.h"
@@ -31,7 +33,16 @@ TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("readInp: " + path + ": cannot open the file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  LineScanner scan(std::move(text), "readInp: " + path);
+  return parseAvsUcdAsciiText(std::move(text), path, options);
+}
+
+TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const ReadOptions& options) {
+  const std::string where = "readInp: " + path;
+  if (const std::string other = sniffFormat(std::string_view(text).substr(0, 32)); !other.empty())
+    throw Error(where + ": not an AVS UCD file: it starts like " + other + " (\"" +
+                printable(std::string_view(text).substr(0, 16)) + "\")");
+  LineScanner scan(std::move(text), where);
+  const bool nonFinite = options.sanitize;
 
   std::vector<std::string_view> tok;
   if (!scan.next(tok)) scan.failAtEnd("no header line \"nnodes ncells nnodedata ncelldata nmodeldata\"");
@@ -41,22 +52,31 @@ TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
   const long long nn = scan.integer(tok[0], "node count");
   const long long nc = scan.integer(tok[1], "cell count");
   const long long nd = scan.integer(tok[2], "node data length");
-  if (nn <= 0 || nn > 0xFFFFFFFFll) scan.fail("node count " + std::to_string(nn) + " is out of range");
-  if (nc <= 0) scan.fail("cell count " + std::to_string(nc) + " is out of range");
+  if (nn == 0 || nc == 0)
+    scan.fail("the header says " + std::to_string(nn) + " nodes and " + std::to_string(nc) +
+              " cells: the mesh is empty");
+  if (nn < 0 || nn > 0xFFFFFFFFll) scan.fail("node count " + std::to_string(nn) + " is out of range");
+  if (nc < 0) scan.fail("cell count " + std::to_string(nc) + " is out of range");
+  if (nd < 0) scan.fail("node data length " + std::to_string(nd) + " is out of range");
 
+  // Storage grows with what the file holds, not with what the header claims (a node
+  // line "id x y z" takes at least 8 bytes): a hostile header cannot ask for terabytes.
+  const std::size_t room = scan.remaining() / 8 + 1;
+  const auto nodes = static_cast<std::size_t>(nn);
   CellSoup soup;
-  soup.points.resize(std::size_t(nn));
+  soup.points.reserve(std::min(nodes, room));
   std::unordered_map<long long, std::int64_t> index;  // node id -> 0-based point
-  index.reserve(std::size_t(nn));
-  for (std::size_t v = 0; v < soup.points.size(); ++v) {
+  index.reserve(std::min(nodes, room));
+  for (std::size_t v = 0; v < nodes; ++v) {
     if (!scan.next(tok))
-      scan.failAtEnd("expected " + withCommas(soup.points.size()) + " nodes, found " + withCommas(v));
+      scan.failAtEnd("expected " + withCommas(nodes) + " nodes, found " + withCommas(v));
     if (tok.size() != 4)
       scan.fail("node " + std::to_string(v) + ": expected \"id x y z\", found " +
                 std::to_string(tok.size()) + " tokens");
     const long long id = scan.integer(tok[0], "node id");
     if (!index.emplace(id, std::int64_t(v)).second) scan.fail("node id " + std::to_string(id) + " appears twice");
-    soup.points[v] = {scan.number(tok[1], "x"), scan.number(tok[2], "y"), scan.number(tok[3], "z")};
+    soup.points.push_back({scan.number(tok[1], "x", nonFinite), scan.number(tok[2], "y", nonFinite),
+                           scan.number(tok[3], "z", nonFinite)});
   }
 
   for (long long c = 0; c < nc; ++c) {
@@ -96,7 +116,7 @@ TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
     // "ncomp len1 len2 ...", then ncomp lines "label, units", then nnodes lines "id values".
     if (!scan.next(tok)) scan.failAtEnd("expected the node data header \"ncomp len1 len2 ...\"");
     const long long ncomp = scan.integer(tok[0], "node data component count");
-    if (ncomp < 1 || tok.size() != std::size_t(1 + ncomp))
+    if (ncomp < 1 || ncomp >= static_cast<long long>(tok.size()) || tok.size() != std::size_t(ncomp) + 1)
       scan.fail("node data header: expected \"ncomp\" followed by ncomp lengths");
     std::vector<int> lengths;
     long long total = 0;
@@ -117,7 +137,12 @@ TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
       while (!label.empty() && std::isspace(static_cast<unsigned char>(label.back()))) label.pop_back();
       labels.push_back(label.empty() ? "component" + std::to_string(i) : label);
     }
-    const auto nodes = static_cast<std::size_t>(nn);
+    // Each of the nn lines holds 1 + total tokens: more tokens than bytes left cannot be
+    // there. Checked before allocating total x nn values (a hostile header).
+    if (double(nn) * double(total + 1) > double(scan.remaining()) + 1.0)
+      scan.fail("node data of " + std::to_string(total) + " values for each of " + withCommas(nodes) +
+                " nodes cannot fit in the " + withCommas(scan.remaining()) +
+                " bytes left: a truncated file or a wrong header");
     std::vector<std::vector<double>> values(static_cast<std::size_t>(total), std::vector<double>(nodes));
     std::vector<char> seen(nodes, 0);
     for (long long n = 0; n < nn; ++n) {
@@ -130,12 +155,14 @@ TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
       const long long id = scan.integer(tok[0], "node id");
       const auto it = index.find(id);
       if (it == index.end()) scan.fail("node data for node " + std::to_string(id) + ", which the file does not define");
+      if (seen[std::size_t(it->second)]) scan.fail("node data for node " + std::to_string(id) + " appears twice");
       seen[std::size_t(it->second)] = 1;
       for (long long k = 0; k < total; ++k)
-        values[std::size_t(k)][std::size_t(it->second)] = scan.number(tok[std::size_t(1 + k)], "value");
+        values[std::size_t(k)][std::size_t(it->second)] =
+            scan.number(tok[std::size_t(1 + k)], "value", nonFinite);
     }
     for (std::size_t v = 0; v < seen.size(); ++v)
-      if (!seen[v]) throw Error("readInp: " + path + ": vertex " + std::to_string(v) + " has no node data");
+      if (!seen[v]) throw Error(where + ": vertex " + std::to_string(v) + " has no node data");
     // Same naming as the VTK readers: a vector V -> V (magnitude), V_X, V_Y, V_Z.
     std::size_t k = 0;
     for (std::size_t i = 0; i < labels.size(); ++i) {

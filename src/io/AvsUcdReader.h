@@ -13,6 +13,11 @@
 
 namespace ptvr::io {
 
+// Reads the file; the caller (readWithVtk) runs finishMesh().
 TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options);
+// Parses ASCII UCD text (`path` names it in messages), without finishMesh(): for
+// readAvsUcdAscii() and the fuzz target. Counts are checked against the text's size
+// before anything is allocated for them.
+TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const ReadOptions& options);
 
 }  // namespace ptvr::io

@@ -6,11 +6,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/Error.h"
+#include "io/NumberFormat.h"
 
 namespace ptvr::io {
 
@@ -59,17 +61,22 @@ public:
                 what);
   }
 
-  double number(std::string_view token, const char* what) const {
+  // A number; `nonFinite` lets nan/inf (and values beyond float range) through, for
+  // --sanitize to deal with, instead of failing here.
+  double number(std::string_view token, const char* what, bool nonFinite = false) const {
     double value = 0;
     if (token.size() > 1 && token[0] == '+') token.remove_prefix(1);  // from_chars rejects '+'
 
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec == std::errc::result_out_of_range && ptr == token.data() + token.size() && nonFinite)
+      return std::numeric_limits<double>::infinity();
     if (ec == std::errc::result_out_of_range)
-      fail(std::string(what) + " '" + std::string(token) + "' is out of range");
+      fail(std::string(what) + " '" + printable(token) + "' is out of range");
     if (ec != std::errc() || ptr != token.data() + token.size())
-      fail(std::string(what) + " '" + std::string(token) + "' is not a number");
-    if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
-      fail(std::string(what) + " '" + std::string(token) + "' is not finite");
+      fail(std::string(what) + " '" + printable(token) + "' is not a number");
+    if (!nonFinite && (!std::isfinite(value) || !std::isfinite(static_cast<float>(value))))
+      fail(std::string(what) + " '" + printable(token) +
+           "' is not finite (or too large for a float); --sanitize drops the cells that use it");
     return value;
   }
 
@@ -77,10 +84,15 @@ public:
     long long value = 0;
     if (token.size() > 1 && token[0] == '+') token.remove_prefix(1);
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec == std::errc::result_out_of_range)
+      fail(std::string(what) + " '" + printable(token) + "' is out of range");
     if (ec != std::errc() || ptr != token.data() + token.size())
-      fail(std::string(what) + " '" + std::string(token) + "' is not an integer");
+      fail(std::string(what) + " '" + printable(token) + "' is not an integer");
     return value;
   }
+
+  // Bytes not yet scanned, to check a header's counts against what the file can hold.
+  std::size_t remaining() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
 
   std::size_t line() const { return line_; }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <new>
+#include <stdexcept>
 
 #include "core/Error.h"
 #include "io/NumberFormat.h"
@@ -72,7 +74,26 @@ std::string detectFormat(const std::string& path, const ReadOptions& options) {
               " (name one with --format; a PLOT3D grid with a q file needs only --q)");
 }
 
+namespace {
+TetMesh readChecked(const std::string& path, const ReadOptions& options);
+}  // namespace
+
+// A header that asks for more memory than there is (and that no check caught) is bad
+// input too: an Error naming the file, not an internal error.
 TetMesh readMesh(const std::string& path, const ReadOptions& options) {
+  try {
+    return readChecked(path, options);
+  } catch (const std::bad_alloc&) {
+    throw Error("readMesh: " + path + ": out of memory while reading: the file asks for more "
+                "than this machine has (a corrupt or hostile header?)");
+  } catch (const std::length_error&) {
+    throw Error("readMesh: " + path + ": a count in the file is too large to hold (a corrupt or "
+                "hostile header?)");
+  }
+}
+
+namespace {
+TetMesh readChecked(const std::string& path, const ReadOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("readMesh: " + path + ": no such file");
@@ -89,14 +110,13 @@ TetMesh readMesh(const std::string& path, const ReadOptions& options) {
     if (options.timeStep != 0)
       throw Error("readMesh: " + path + ": --time-step " + std::to_string(options.timeStep) +
                   ": this file has no time steps");
-    TetMesh mesh = readOff(path);
-    mesh.readerNotes.insert(mesh.readerNotes.begin(), "format: tetrahedral OFF (.off)");
     for (const auto& a : options.arrays)
       if (a != "scalar")
         throw Error("readMesh: " + path + ": no point array '" + a + "'; the file has: scalar");
-    return mesh;
+    return readOff(path, options);
   }
   return io::readWithVtk(path, format, options);
 }
+}  // namespace
 
 }  // namespace ptvr

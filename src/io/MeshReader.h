@@ -38,8 +38,13 @@
 // - readerNotes: what the file held and what was done to it ("cells in file: ...",
 //   "37,479 hexahedra split into 187,395 tetrahedra", VTK warnings).
 //
-// Every error is a ptvr::Error naming the file (and the line for .off, the cell or
-// vertex for data errors); VTK's own error output is captured, not printed.
+// Every error is a ptvr::Error naming the file (and the line for .off and ASCII .inp,
+// the cell or vertex for data errors); VTK's own error output is captured, not printed.
+// Bad input (io/InputChecks.h): a file whose first bytes say it is another format, counts
+// that disagree with the data or the file size, indices out of range, non-finite
+// coordinates or values, an empty mesh are errors; repeated-vertex cells, faces shared
+// by more than two cells, coincident and unused vertices are "warning: ..." notes.
+// ReadOptions::sanitize repairs what can be repaired instead.
 #include <string>
 #include <vector>
 
@@ -52,6 +57,10 @@ struct ReadOptions {
   std::string qFile;       // PLOT3D solution file (--q); when set, the mesh is PLOT3D
   std::vector<std::string> arrays;  // point arrays to load; empty = all
   int timeStep = 0;        // Exodus / multi-step: which step to load
+  // --sanitize: drop cells using non-finite vertices, merge coincident vertices, drop
+  // repeated-vertex and duplicate cells, remove unused vertices, and say so in
+  // readerNotes (io/InputChecks.h). Off: those are errors (non-finite) or warnings.
+  bool sanitize = false;
 };
 
 TetMesh readMesh(const std::string& path, const ReadOptions& options = {});

@@ -1,7 +1,9 @@
 #pragma once
 // Small text helpers shared by the readers and describeMesh (not part of the API).
 #include <cstddef>
+#include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace ptvr::io {
 
@@ -21,6 +23,24 @@ inline std::string withCommas(std::size_t n) {
 inline void appendItem(std::string& s, const std::string& item, const char* sep = ", ") {
   if (!s.empty()) s += sep;
   s += item;
+}
+
+// File content quoted in a message: printable ASCII as it is, other bytes as \xNN (no raw
+// binary on the terminal), at most `max` bytes and "..." after.
+inline std::string printable(std::string_view text, std::size_t max = 40) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", unsigned(c));
+      out += buf;
+    }
+  }
+  if (text.size() > max) out += "...";
+  return out;
 }
 
 }  // namespace ptvr::io

@@ -9,9 +9,18 @@
 #include <string>
 
 #include "core/TetMesh.h"
+#include "io/MeshReader.h"
 
 namespace ptvr {
 
-TetMesh readOff(const std::string& path);
+// Reads and checks the file like readMesh() (io/InputChecks.h; options.sanitize).
+TetMesh readOff(const std::string& path, const ReadOptions& options = {});
+
+namespace io {
+// Parses .off text (`path` names it in messages) without the checks of finishMesh():
+// the parser alone, for readOff() and the fuzz target. With options.sanitize non-finite
+// numbers are let through (finishMesh drops them); otherwise they fail at their line.
+TetMesh parseOffText(std::string text, const std::string& path, const ReadOptions& options = {});
+}  // namespace io
 
 }  // namespace ptvr

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,12 +26,14 @@
 #include <vtkDataSetReader.h>
 #include <vtkDataSetTriangleFilter.h>
 #include <vtkExodusIIReader.h>
+#include <vtk_exodusII.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkMultiBlockPLOT3DReader.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
@@ -38,6 +42,7 @@
 
 #include "core/Error.h"
 #include "io/AvsUcdReader.h"
+#include "io/InputChecks.h"
 #include "io/Plot3dLayout.h"
 #include "io/VtkCapture.h"
 #include "io/NumberFormat.h"
@@ -230,14 +235,18 @@ Piece convertDataSet(vtkDataSet* ds, const std::string& path, const ReadOptions&
                 std::to_string(firstRefused) + ")");
 
   piece.world.resize(std::size_t(np));
+  std::vector<vtkIdType> nonFinite;
   for (vtkIdType v = 0; v < np; ++v) {
     double p[3];
     ds->GetPoint(v, p);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
-      std::ostringstream os;
-      os << "readMesh: " << path << ": vertex " << v << " has a non-finite coordinate (" << p[0]
-         << ", " << p[1] << ", " << p[2] << ")";
-      throw Error(os.str());
+      if (!options.sanitize) {
+        std::ostringstream os;
+        os << "readMesh: " << path << ": vertex " << v << " has a non-finite coordinate (" << p[0]
+           << ", " << p[1] << ", " << p[2] << "); --sanitize drops the cells that use it";
+        throw Error(os.str());
+      }
+      nonFinite.push_back(v);  // kept as NaN: finishMesh() drops it and its cells
     }
     piece.world[std::size_t(v)] = {p[0], p[1], p[2]};
   }
@@ -250,6 +259,26 @@ Piece convertDataSet(vtkDataSet* ds, const std::string& path, const ReadOptions&
     return piece;
   }
   if (grid) checkIndices(grid, path);
+  // The split must not see NaN coordinates (--sanitize let them through): give those
+  // points a finite stand-in in a shallow copy; finishMesh() drops them afterwards.
+  vtkSmartPointer<vtkDataSet> standIn;
+  if (!nonFinite.empty()) {
+    auto* ps = vtkPointSet::SafeDownCast(ds);
+    if (!ps) throw Error("readMesh: " + path + ": internal: non-finite points in a grid without point coordinates");
+    standIn = vtk::TakeSmartPointer(ds->NewInstance());
+    standIn->ShallowCopy(ds);
+    vtkNew<vtkPoints> points;
+    points->DeepCopy(ps->GetPoints());
+    glm::dvec3 finite(0.0);
+    for (const auto& w : piece.world)
+      if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) {
+        finite = w;
+        break;
+      }
+    for (vtkIdType v : nonFinite) points->SetPoint(v, finite.x, finite.y, finite.z);
+    vtkPointSet::SafeDownCast(standIn)->SetPoints(points);
+    ds = standIn;
+  }
 
   // Structured grids: vtkDataSetTriangleFilter splits each hexahedron into 5 tetrahedra,
   // alternating the split with the parity of (i+j+k) so neighbours agree on the shared
@@ -354,7 +383,7 @@ TetMesh assemble(std::vector<Piece>& pieces, const std::string& path, const std:
   }
   if (world.empty()) throw Error("readMesh: " + path + ": the file holds no points");
   if (mesh.tets.empty()) throw Error("readMesh: " + path + ": the file holds no cells");
-  mesh.setWorldPositions(world);
+  setWorldPositionsKeepingNonFinite(mesh, std::move(world));
 
   mesh.readerNotes.push_back("format: " + label);
   mesh.readerNotes.push_back("cells in file: " + countList(cellTypes) +
@@ -544,6 +573,10 @@ TetMesh readPlot3d(const std::string& path, const ReadOptions& options) {
 }
 
 TetMesh readExodus(const std::string& path, const ReadOptions& options) {
+  // The Exodus library prints its own errors to stderr ("Exodus Library Warning/Error")
+  // when verbose; VTK's reader reports the failure through its error output, which
+  // VtkCapture turns into the Error, so the library's copy is only noise.
+  ex_opts(EX_DEFAULT);
   VtkCapture capture;
   vtkNew<vtkExodusIIReader> reader;
   capture.watch(reader);
@@ -638,7 +671,104 @@ TetMesh meshFromCells(const CellSoup& cells, const std::string& path, const std:
   return mesh;
 }
 
+namespace {
+
+// VTK's readers are not made for hostile input: check that the file starts the way its
+// format does before one of them sees it (a PNG renamed .vtu is an Error naming both).
+void checkMagic(const std::string& path, const std::string& format) {
+  std::ifstream in(path, std::ios::binary);
+  char buf[64] = {};
+  in.read(buf, sizeof buf);
+  const std::string_view head(buf, std::size_t(in.gcount()));
+  const std::string other = sniffFormat(head);
+  auto refuse = [&](const char* function, const char* what, const char* expected) {
+    throw Error(std::string(function) + ": " + path + ": not " + what + ": it starts " +
+                (other.empty() ? std::string("with \"") + printable(head.substr(0, 16)) + "\""
+                               : "like " + other + " (\"" + printable(head.substr(0, 16)) + "\")") +
+                ", " + expected);
+  };
+  if (head.empty()) {
+    throw Error("readMesh: " + path + ": the file is empty");
+  } else if (format == "vtu") {
+    if (other.rfind("an XML file", 0) != 0)
+      refuse("readVtu", "a VTK XML file", "not with \"<?xml\" or \"<VTKFile\"");
+  } else if (format == "vtk") {
+    if (other != "a VTK legacy file")
+      refuse("readVtk", "a VTK legacy file", "not with \"# vtk DataFile Version\"");
+  } else if (format == "exodus") {
+    if (other.find("netCDF") == std::string::npos && other.find("HDF5") == std::string::npos)
+      refuse("readExodus", "an Exodus II file", "not with the netCDF (\"CDF\") or HDF5 signature");
+  } else if (format == "plot3d" || format == "inp") {
+    if (!other.empty() && other.rfind("an XML", 0) != 0)
+      refuse(format == "inp" ? "readInp" : "readPlot3d",
+             format == "inp" ? "an AVS UCD file" : "a PLOT3D grid", "not like the format's data");
+  }
+}
+
+// Counts in a header that the file cannot hold: VTK would allocate them (terabytes, or
+// gigabytes it then spends minutes filling) before noticing. Legacy files: every count
+// on a POINTS, CELLS, CELL_TYPES, POINT_DATA, CELL_DATA or DIMENSIONS line is a number
+// of stored values (or, for DIMENSIONS, of points that need a value each), each at least
+// a byte. XML files: NumberOfPoints and NumberOfCells, allowing zlib's best ratio
+// (~1032:1) when the file is compressed.
+void checkHeaderCounts(const std::string& path, const std::string& format) {
+  std::error_code ec;
+  const auto size = static_cast<double>(std::filesystem::file_size(path, ec));
+  if (ec) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(std::size_t(std::min<double>(size, 1 << 20)), '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  auto refuse = [&](const std::string& what, double values, double room) {
+    std::ostringstream os;
+    os.precision(15);
+    os << "readMesh: " << path << ": " << what << " asks for " << values << " values, but the file ("
+       << withCommas(std::size_t(size)) << " bytes) can hold at most " << room
+       << ": a corrupt or hostile header";
+    throw Error(os.str());
+  };
+  if (format == "vtk") {
+    std::istringstream lines(head);
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(lines, line) && lineNo < 100000) {
+      ++lineNo;
+      std::istringstream ls(line);
+      std::string key;
+      ls >> key;
+      double a = 0, b = 0, c = 0;
+      const std::string at = "line " + std::to_string(lineNo) + " (" + printable(line, 60) + ")";
+      if (key == "POINTS" && (ls >> a)) {
+        if (3 * a > size) refuse(at, 3 * a, size);
+      } else if (key == "CELLS" && (ls >> a >> b)) {
+        if (b > size || a > size) refuse(at, std::max(a, b), size);
+      } else if ((key == "CELL_TYPES" || key == "POINT_DATA" || key == "CELL_DATA") && (ls >> a)) {
+        if (a > size) refuse(at, a, size);
+      } else if (key == "DIMENSIONS" && (ls >> a >> b >> c)) {
+        if (a * b * c > size) refuse(at, a * b * c, size);
+      }
+    }
+  } else if (format == "vtu") {
+    const bool compressed = head.find("compressor=") != std::string::npos;
+    const double room = compressed ? size * 1100.0 : size;
+    for (const char* attr : {"NumberOfPoints=\"", "NumberOfCells=\""}) {
+      for (std::size_t at = head.find(attr); at != std::string::npos; at = head.find(attr, at + 1)) {
+        const double n = std::atof(head.c_str() + at + std::strlen(attr));
+        const double values = attr[8] == 'P' ? 3 * n : n;
+        if (values > room) {
+          const std::size_t from = at + std::strlen(attr);
+          const std::string number = head.substr(from, head.find('"', from) - from);
+          refuse(std::string(attr, std::strlen(attr) - 2) + "=\"" + printable(number, 24) + "\"", values, room);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 TetMesh readWithVtk(const std::string& path, const std::string& format, const ReadOptions& options) {
+  checkMagic(path, format);
+  checkHeaderCounts(path, format);
   TetMesh mesh;
   if (format == "vtu") mesh = readVtu(path, options);
   else if (format == "vtk") mesh = readLegacyVtk(path, options);
@@ -646,7 +776,7 @@ TetMesh readWithVtk(const std::string& path, const std::string& format, const Re
   else if (format == "plot3d") mesh = readPlot3d(path, options);
   else if (format == "exodus") mesh = readExodus(path, options);
   else throw Error("readMesh: " + path + ": internal: no VTK reader for format '" + format + "'");
-  mesh.validate();
+  finishMesh(mesh, options, "readMesh");
   return mesh;
 }
 

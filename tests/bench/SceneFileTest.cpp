@@ -121,3 +121,26 @@ TEST(BenchSceneFileTest, ReadSceneFileResolvesAgainstItsFolderAndReportsMissingF
     EXPECT_NE(std::string(e.what()).find("absent.json"), std::string::npos);
   }
 }
+
+// Hostile scene files (issue 7): every one an Error naming the file, never another
+// exception type.
+TEST(BenchSceneFileTest, HostileFilesAreErrors) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk", "zoom": 1e999}]})", "not valid JSON"},
+      {std::string("\x89PNG\r\n\x1a\n", 8), "not valid JSON"},
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk", "time_step": 99999999999}]})", "time_step"},
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk", "time_step": -1}]})", "time_step"},
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk", "size": [1, 2, 3]}]})", "size"},
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk", "view_angle": 180}]})", "view_angle"},
+      {R"({"scenes": [{"name": 7, "mesh": "m.vtk"}]})", "name"},
+      {R"({"scenes": {"name": "a"}})", "expected a list of scenes"},
+      {std::string(100000, '[') + std::string(100000, ']'), "scenes"},
+      {R"({"scenes": [{"name": "a", "mesh": "m.vtk"}, {"name": "a", "mesh": "n.vtk"}]})", "used twice"},
+  };
+  for (const auto& [text, part] : cases) {
+    SCOPED_TRACE(text.substr(0, 80));
+    const std::string msg = errorOf(text);
+    EXPECT_NE(msg.find("scenes.json"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(part), std::string::npos) << msg;
+  }
+}

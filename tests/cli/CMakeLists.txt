@@ -75,3 +75,57 @@ add_test(NAME cli.render.stats COMMAND ptvr render meshes/post.vtk --size 64,48 
   --stats -o ${PTVR_TEST_OUTPUT}/stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.render.stats PROPERTIES LABELS gl
   PASS_REGULAR_EXPRESSION "draw .* ms.*visibility violations \\(mpvonc\\): 0 interior faces")
+
+# --- bad input (issue 7): hostile files generated at configure time into the build
+# tree; each is a clear error (exit 1) naming the file and the line, cell or vertex.
+set(H "${PTVR_TEST_OUTPUT}/hostile")
+file(MAKE_DIRECTORY "${H}")
+set(ptvr_tet4 "0 0 0 0\n1 0 0 1\n0 1 0 2\n0 0 1 3\n")
+file(WRITE "${H}/nan.off" "4 1\n0 0 0 0\n1 0 nan 1\n0 1 0 2\n0 0 1 3\n0 1 2 3\n")
+file(WRITE "${H}/truncated.off" "4 1\n${ptvr_tet4}")
+file(WRITE "${H}/out_of_range.off" "4 1\n${ptvr_tet4}0 1 2 4\n")
+file(WRITE "${H}/empty.off" "")
+file(WRITE "${H}/quirks.off" "6 3\n${ptvr_tet4}1 0 0 1\n5 5 5 5\n0 1 2 3\n0 1 1 3\n3 2 4 0\n")
+file(WRITE "${H}/allbad.off" "4 1\n${ptvr_tet4}0 1 1 3\n")
+file(WRITE "${H}/bad_index.inp" "4 1 0 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 9\n")
+file(WRITE "${H}/text.vtu" "hello, not XML\n")
+file(WRITE "${H}/bad_tf.json" "{\"RGBPoints\": [0, 1, 0, 0, 1, 2, 0, 0]}")
+file(WRITE "${H}/broken_tf.json" "{\"RGBPoints\": [0, 1, 0,")
+# A PNG renamed .vtu / .ex2: the shipped bench plot.
+configure_file("${PROJECT_SOURCE_DIR}/bench/targets-llvmpipe.png" "${H}/image.vtu" COPYONLY)
+configure_file("${PROJECT_SOURCE_DIR}/bench/targets-llvmpipe.png" "${H}/image.ex2" COPYONLY)
+ptvr_cli_error(hostile_nan_off "readOff: .*nan.off: line 3: z 'nan' is not finite.*--sanitize" info ${H}/nan.off)
+ptvr_cli_error(hostile_truncated_off "readOff: .*truncated.off: file ends at line 5: expected 1 tetrahedra, found 0"
+  info ${H}/truncated.off)
+ptvr_cli_error(hostile_index_off "out_of_range.off: line 6: tetrahedron 0 has vertex 4, but the mesh has 4 vertices"
+  info ${H}/out_of_range.off)
+ptvr_cli_error(hostile_empty_off "empty.off: file ends at line 0: no header" info ${H}/empty.off)
+ptvr_cli_error(hostile_index_inp "bad_index.inp: line 6: cell 0 has node 9, which the file does not define"
+  info ${H}/bad_index.inp)
+ptvr_cli_error(hostile_png_vtu "readVtu: .*image.vtu: not a VTK XML file: it starts like a PNG image" info ${H}/image.vtu)
+ptvr_cli_error(hostile_png_ex2 "readExodus: .*image.ex2: not an Exodus II file: it starts like a PNG image"
+  info ${H}/image.ex2)
+ptvr_cli_error(hostile_text_vtu "text.vtu: not a VTK XML file: it starts with \"hello, not XML" info ${H}/text.vtu)
+ptvr_cli_error(hostile_sanitize_nothing_left "allbad.off: no cells are left after --sanitize"
+  info ${H}/allbad.off --sanitize)
+ptvr_cli_error(hostile_tf_colour "--tf: .*bad_tf.json: RGBPoints node 1 has colour \\(2, 0, 0\\) outside \\[0,1\\]"
+  render meshes/post.vtk --tf ${H}/bad_tf.json -o ${PTVR_TEST_OUTPUT}/x.png)
+ptvr_cli_error(hostile_tf_json "--tf: .*broken_tf.json: not valid JSON"
+  render meshes/post.vtk --tf ${H}/broken_tf.json -o ${PTVR_TEST_OUTPUT}/x.png)
+ptvr_cli_error(hostile_azimuth_nan "--azimuth" render meshes/post.vtk --azimuth nan -o ${PTVR_TEST_OUTPUT}/x.png)
+ptvr_cli_error(hostile_clipping "--clipping-range: '5,1': need 0 < near < far"
+  render meshes/post.vtk --clipping-range 5,1 -o ${PTVR_TEST_OUTPUT}/x.png)
+ptvr_cli_error(hostile_view_up "--view-up: 'inf,0,0' is not a list of 3 finite numbers"
+  render meshes/post.vtk --view-up inf,0,0 -o ${PTVR_TEST_OUTPUT}/x.png)
+# Quirks that render are warnings in `info`; --sanitize repairs them and counts.
+ptvr_cli_info(hostile_quirk_warnings
+  "warning: 1 cell repeats a vertex \\(first: cell 1.*warning: 1 vertex lies at the position of another.*warning: 1 vertex is used by no cell"
+  ${H}/quirks.off)
+ptvr_cli_info(hostile_sanitize_counts
+  "tetrahedra: +1\n.*sanitize: merged 1 coincident vertex.*sanitize: dropped 1 cell that repeats a vertex.*sanitize: removed 2 vertices"
+  ${H}/quirks.off --sanitize)
+# An interrupted render leaves no partial file and no temporary (SIGINT, then SIGTERM).
+add_test(NAME cli.render.interrupted_leaves_no_file COMMAND bash
+  "${PROJECT_SOURCE_DIR}/tests/io/interrupted_render.sh" ${PTVR_EXE}
+  "${PROJECT_SOURCE_DIR}/meshes/post.vtk" "${PTVR_TEST_OUTPUT}/interrupted")
+set_tests_properties(cli.render.interrupted_leaves_no_file PROPERTIES LABELS cpu TIMEOUT 60)

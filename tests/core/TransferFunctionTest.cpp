@@ -207,6 +207,40 @@ TEST(TransferFunctionTest, BadFilesNameFileAndKey) {
               {"/nonexistent/tf.json", "cannot open"});
 }
 
+// Hostile preset files (issue 7): other formats, truncation, wrong shapes, extreme
+// numbers. Each is an Error naming the file; none crashes or yields NaN.
+TEST(TransferFunctionTest, HostileFilesAreErrorsOrFinite) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> bad = {
+      {std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), {"not valid JSON"}},
+      {R"({"RGBPoints": [0, 1, 0,)", {"not valid JSON", "line 1"}},
+      {"", {"not valid JSON"}},
+      {R"({"RGBPoints": {"x": 0}})", {"RGBPoints is not a list of numbers"}},
+      {R"({"RGBPoints": [0, 0, 0, 0], "Points": "ramp"})", {"Points is not a list of numbers"}},
+      {R"({"RGBPoints": [0, 0, 0, 0], "ColorSpace": 3})", {"ColorSpace is not a string"}},
+      {R"([1, 2])", {"preset list entry 0 is not an object"}},
+      {std::string(100000, '[') + std::string(100000, ']'), {"preset list entry 0 is not an object"}},
+      {R"({"IndexedColors": [1, 0, 0]})", {"IndexedColors"}},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    SCOPED_TRACE(i);
+    auto parts = bad[i].second;
+    parts.push_back("hostile.json");
+    expectError([&] { TransferFunction::fromParaViewJsonText(bad[i].first, "hostile.json"); }, parts);
+  }
+  // x at the double limit: evaluate and rescale stay finite.
+  TransferFunction tf = TransferFunction::fromParaViewJsonText(
+      R"({"RGBPoints": [-1.7e308, 0, 0, 0, 1.7e308, 1, 1, 1]})", "huge.json");
+  for (double s : {-1.7e308, -1e308, 0.0, 1e308, 1.7e308}) {
+    const glm::dvec4 v = tf.evaluate(s);
+    EXPECT_TRUE(std::isfinite(v.r) && std::isfinite(v.a)) << s;
+  }
+  EXPECT_NEAR(tf.evaluate(0.0).r, 0.5, 1e-12);
+  tf.rescale(-1.7e308, 1.7e308);
+  tf.rescale(0.0, 1.0);
+  for (const auto& n : tf.nodes()) EXPECT_TRUE(std::isfinite(n.x));
+  EXPECT_NEAR(tf.evaluate(0.5).r, 0.5, 1e-12);
+}
+
 TEST(TransferFunctionTest, ExactCurvesMatchVtk) {
   // Cool to Warm, first and second piece (VTK 9.1, Diverging).
   const glm::dvec3 blue{0.23137254902, 0.298039215686, 0.752941176471};

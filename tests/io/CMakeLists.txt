@@ -1,4 +1,6 @@
 # Mesh readers and writer: the shared real meshes, hand-made bad files, round trips.
 ptvr_add_test(ptvr_io_test LABELS cpu
-  SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp
+  SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp TempFileGuardTest.cpp
   LIBS ptvr_io)
+# gl/BufferLimits.h is GL-free (the check, not the query), so its test needs no context.
+ptvr_add_test(ptvr_buffer_limits_test LABELS cpu SOURCES BufferLimitsTest.cpp LIBS ptvr_core)

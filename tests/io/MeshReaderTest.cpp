@@ -420,7 +420,7 @@ TEST(MeshReaderTest, TruncatedVtkIsAnErrorNotStderr) {
   const std::string garbage = writeFile(dir / "garbage.vtu", "this is not XML\n");
   ::testing::internal::CaptureStderr();
   EXPECT_ERROR_WITH(readMesh(path), path, "VTK could not read the file");
-  EXPECT_ERROR_WITH(readMesh(garbage), garbage, "VTK could not read the file");
+  EXPECT_ERROR_WITH(readMesh(garbage), garbage, "not a VTK XML file", "this is not XML");
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(err, "") << "VTK printed to stderr";
 }
