@@ -14,6 +14,8 @@ Run addRenderCommand(CLI::App& app);
 Run addConvertCommand(CLI::App& app);
 Run addCompareCommand(CLI::App& app);
 Run addBenchCommand(CLI::App& app);
+// `ptvr play`: a time series to numbered frames (play/Player.h).
+Run addPlayCommand(CLI::App& app);
 // Only when built with the viewer (PTVR_WITH_VIEWER: GLFW and Dear ImGui).
 Run addViewCommand(CLI::App& app);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       ptvr::cli::addConvertCommand(app),
       ptvr::cli::addCompareCommand(app),
       ptvr::cli::addBenchCommand(app),
+      ptvr::cli::addPlayCommand(app),
 #ifdef PTVR_WITH_VIEWER
       ptvr::cli::addViewCommand(app),
 #endif
