@@ -21,3 +21,4 @@
 #define PTVR_BINDING_TEX_TRANSFER 0     // transfer function, 1D RGBA (premultiplied colour, tau)
 #define PTVR_BINDING_TEX_PSI 1          // partial pre-integration Psi table, 2D
 #define PTVR_BINDING_TEX_IMAGE 2        // a previous pass's image (composite, display)
+#define PTVR_BINDING_TEX_PREINT 3       // classic pre-integration table, 3D RGBA32F

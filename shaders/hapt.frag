@@ -20,6 +20,9 @@
 #include "hapt_psi.glsl"
 #include "hapt_iso.glsl"
 #include "hapt_transfer.glsl"
+#ifdef HAPT_PREINT_TABLE
+#include "hapt_preint_table.glsl"
+#endif
 #if HAPT_ISO_COUNT > 0
 #include "iso_shade.glsl"
 #endif
@@ -143,7 +146,8 @@ void main() {
   float perValue = sb != sf ? 1.0 / (sb - sf) : 0.0;
 #endif
   for (int guard = 0; guard <= HAPT_NODE_COUNT + HAPT_ISO_COUNT; ++guard) {
-#ifdef HAPT_NO_VOLUME
+#if defined(HAPT_NO_VOLUME) || defined(HAPT_PREINT_TABLE)
+    // no breakpoints to stop at: the table integrates across them
     float s1 = sb;
 #else
     float s1 = ascending ? min(sb, haptNodeX(k + 1)) : max(sb, haptNodeX(k));
@@ -155,7 +159,11 @@ void main() {
 #endif
 #ifndef HAPT_NO_VOLUME
     float pieceLength = sb != sf ? abs(s1 - s0) * perScalar : len;
+#ifdef HAPT_PREINT_TABLE
+    vec4 piece = haptPreintTable(s0, s1, pieceLength);
+#else
     vec4 piece = haptPiece(haptPieceValue(k, s0), haptPieceValue(k, s1), pieceLength);
+#endif
     acc += (1.0 - acc.a) * piece;
 #endif
 #if HAPT_ISO_COUNT > 0

@@ -6,11 +6,7 @@
 //
 // Variant: HAPT_PREINT_AXIS picks the length axis (0 linear, 1 sqrt, 2 log; LengthAxis).
 
-// TODO(lead): move this binding into shaders/bindings.glsl and src/gl/Bindings.h as
-// TEX_PREINT 3 (the next free texture unit) and delete the fallback here.
-#ifndef PTVR_BINDING_TEX_PREINT
-#define PTVR_BINDING_TEX_PREINT 3
-#endif
+#include "bindings.glsl"
 #ifndef HAPT_PREINT_AXIS
 #define HAPT_PREINT_AXIS 2
 #endif

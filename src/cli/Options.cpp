@@ -167,7 +167,9 @@ void addViewOptions(CLI::App& app, ViewOptions& view) {
       ->group(out);
   app.add_option("--integrate", view.integrate,
                  "hapt: segment integration: ppi (partial pre-integration, Psi evaluated in "
-                 "the shader, default), table (Psi from a 512x512 table), linear (average tau)")
+                 "the shader, default), table (Psi from a 512x512 table), preint (classic "
+                 "pre-integration table over front scalar, back scalar and length, rebuilt "
+                 "when the transfer function changes), linear (average tau)")
       ->group(out);
   app.add_option("--cull", view.cull,
                  "hapt: on (default) leaves out cells whose scalar range has zero opacity "

@@ -19,7 +19,8 @@ namespace ptvr::binding {
   X(UBO_ISO, uboIso, 2)                   \
   X(TEX_TRANSFER, texTransfer, 0)         \
   X(TEX_PSI, texPsi, 1)                   \
-  X(TEX_IMAGE, texImage, 2)
+  X(TEX_IMAGE, texImage, 2)               \
+  X(TEX_PREINT, texPreint, 3)
 
 #define PTVR_BINDING_CONSTANT(glslName, name, value) inline constexpr unsigned name = value;
 PTVR_BINDINGS(PTVR_BINDING_CONSTANT)

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
@@ -20,6 +21,7 @@
 #include "gl/Program.h"
 #include "hapt/EmptySpaceCulling.h"
 #include "hapt/PartialPreintegration.h"
+#include "hapt/PreintegrationTable.h"
 #include "sort/Sorter.h"
 #include "sort/SorterRegistry.h"
 
@@ -66,8 +68,9 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
   const bool exact = config.interpolation == HaptInterpolation::Exact;
   const bool linear = config.integration == HaptIntegration::Linear;
   const bool table = config.integration == HaptIntegration::PsiTable;
+  const bool preint = config.integration == HaptIntegration::Preint;
   return std::to_string(v.nodeCount) + (exact ? " exact" : " hapt") +
-         (linear ? " linear" : table ? " table" : " ppi") +
+         (linear ? " linear" : table ? " table" : preint ? " preint" : " ppi") +
          (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) : std::string()) +
          (v.volume ? "" : " no-volume") +
          (config.constantFragment ? " constant-fragment" : "");
@@ -102,6 +105,14 @@ struct HaptRenderer::Gpu {
   std::uint64_t revision = 0;
   GLBuffer order;  // the uploaded order; never created when the sorter's order is on the GPU
   GLTexture psiTable;  // created on first use by HaptIntegration::PsiTable
+  // HaptIntegration::Preint: the table of `preintTf` over the array's range and the mesh's
+  // longest edge (which bounds every segment), rebuilt when any of them changes.
+  GLTexture preintTable;
+  std::unique_ptr<ppi::PreintegrationTable> preint;
+  TransferFunction preintTf;
+  const TetMesh* preintMesh = nullptr;
+  std::size_t preintArray = 0;
+  std::uint64_t preintRevision = 0;
   std::size_t transferBytes = 0;
   std::map<std::string, Program> programs;  // by variant
   std::unique_ptr<FloatFramebuffer> framebuffer;
@@ -144,6 +155,10 @@ struct HaptRenderer::Gpu {
     if (exact) desc.defines.push_back("HAPT_EXACT");
     if (linear) desc.defines.push_back("HAPT_INTEGRATE_LINEAR");
     if (table) desc.defines.push_back("HAPT_PSI_TABLE");
+    if (config.integration == HaptIntegration::Preint) {
+      desc.defines.push_back("HAPT_PREINT_TABLE");
+      desc.defines.push_back("HAPT_PREINT_AXIS 2");  // LengthAxis::Log, the table's default
+    }
     if (config.constantFragment) desc.defines.push_back("HAPT_CONSTANT_FRAGMENT");
     desc.label = "hapt [" + key + "]";
     return programs.emplace(key, Program::build(desc)).first->second;
@@ -440,6 +455,57 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     }
     glBindTextureUnit(binding::texPsi, gpu.psiTable.id());
   }
+  if (config_.integration == HaptIntegration::Preint) {
+    const auto& array = mesh.arrays[scene.array];
+    const bool sameTf = gpu.preint && gpu.preintTf.nodes().size() == scene.tf.nodes().size() &&
+                        gpu.preintTf.unitDistance() == scene.tf.unitDistance() &&
+                        std::equal(scene.tf.nodes().begin(), scene.tf.nodes().end(),
+                                   gpu.preintTf.nodes().begin(), [](const auto& a, const auto& b) {
+                                     return a.x == b.x && a.rgb == b.rgb && a.opacity == b.opacity;
+                                   });
+    if (!sameTf || gpu.preintMesh != &mesh || gpu.preintArray != scene.array ||
+        gpu.preintRevision != array.revision) {
+      const auto t1 = Clock::now();
+      // The data's range (clamping a scalar onto a narrower table would change the
+      // segment) and the longest edge (the longest segment through any tet).
+      auto [lo, hi] = std::minmax_element(array.values.begin(), array.values.end());
+      double smin = array.values.empty() ? 0.0 : double(*lo);
+      double smax = array.values.empty() ? 1.0 : double(*hi);
+      if (!(smax > smin)) smax = smin + 1.0;
+      double longest = 0.0;
+      for (const Tet& t : mesh.tets)
+        for (int a = 0; a < 4; ++a)
+          for (int b = a + 1; b < 4; ++b)
+            longest = std::max(longest, double(glm::distance(mesh.positions[t[a]], mesh.positions[t[b]])));
+      gpu.preint = std::make_unique<ppi::PreintegrationTable>(scene.tf, smin, smax,
+                                                              std::max(longest, 1e-30));
+      const ppi::PreintegrationTable& t = *gpu.preint;
+      if (!gpu.preintTable) {
+        gpu.preintTable = GLTexture::create(GL_TEXTURE_3D);
+        glTextureStorage3D(gpu.preintTable.id(), 1, GL_RGBA32F, t.scalarSamples(), t.scalarSamples(),
+                           t.lengthSamples());
+        glTextureParameteri(gpu.preintTable.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(gpu.preintTable.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+          glTextureParameteri(gpu.preintTable.id(), wrap, GL_CLAMP_TO_EDGE);
+        glObjectLabel(GL_TEXTURE, gpu.preintTable.id(), -1, "hapt preintegration table");
+      }
+      glTextureSubImage3D(gpu.preintTable.id(), 0, 0, 0, 0, t.scalarSamples(), t.scalarSamples(),
+                          t.lengthSamples(), GL_RGBA, GL_FLOAT, t.texels().data());
+      gpu.preintTf = scene.tf;
+      gpu.preintMesh = &mesh;
+      gpu.preintArray = scene.array;
+      gpu.preintRevision = array.revision;
+      stats.addPhase("preint table", secondsSince(t1));
+      stats.notes.push_back("preint table: " + std::to_string(t.scalarSamples()) + "x" +
+                            std::to_string(t.scalarSamples()) + "x" +
+                            std::to_string(t.lengthSamples()) + " RGBA32F rebuilt in " +
+                            std::to_string(t.buildSeconds()) + " s");
+    }
+    const glm::vec4 axes = gpu.preint->shaderAxes();
+    glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(axes));
+    glBindTextureUnit(binding::texPreint, gpu.preintTable.id());
+  }
 
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
@@ -468,6 +534,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   gpuBytes += std::size_t(scene.width) * std::size_t(scene.height) *
               (gpu.framebuffer->format() == FloatFormat::RGBA32F ? 16u : 8u);
   if (gpu.psiTable) gpuBytes += std::size_t(512) * 512 * sizeof(float);
+  if (gpu.preint) gpuBytes += gpu.preint->bytes();
   stats.setCounter("gpu bytes", double(gpuBytes));
   return image;
 }
@@ -485,7 +552,9 @@ std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options) {
       if (value == "ppi") config.integration = HaptIntegration::Ppi;
       else if (value == "table") config.integration = HaptIntegration::PsiTable;
       else if (value == "linear") config.integration = HaptIntegration::Linear;
-      else throw Error("--integrate: unknown integration '" + value + "'; valid: ppi, table, linear");
+      else if (value == "preint") config.integration = HaptIntegration::Preint;
+      else throw Error("--integrate: unknown integration '" + value +
+                       "'; valid: ppi, table, preint, linear");
     } else if (key == "cull") {
       if (value == "on") config.cull = true;
       else if (value == "off") config.cull = false;

@@ -66,6 +66,8 @@ enum class HaptIntegration {
   Ppi,       // partial pre-integration, Ψ in closed form in the shader (exact)
   PsiTable,  // partial pre-integration, Ψ from a 512² table texture (HAPT_PSI_TABLE)
   Linear,    // average τ over the piece (HAPT_INTEGRATE_LINEAR)
+  Preint,    // the classic (s_f, s_b, l) pre-integration table of the scene's transfer
+             // function, one 3D fetch per segment (HAPT_PREINT_TABLE; hapt/PreintegrationTable.h)
 };
 
 struct HaptConfig {

@@ -55,15 +55,17 @@ int main(int argc, char** argv) {
     return ("," + only + ",").find("," + mode + ",") != std::string::npos;
   };
   for (auto interp : {HaptInterpolation::Exact, HaptInterpolation::Hapt})
-    for (int variant = 0; variant < 4; ++variant) {
-      const bool constant = variant == 3;
+    for (int variant = 0; variant < 5; ++variant) {
+      const bool constant = variant == 4;
       const auto integ = variant == 1   ? HaptIntegration::PsiTable
                          : variant == 2 ? HaptIntegration::Linear
+                         : variant == 3 ? HaptIntegration::Preint
                                         : HaptIntegration::Ppi;
       const std::string mode = std::string(interp == HaptInterpolation::Exact ? "exact" : "hapt") +
                                (constant                             ? "-const"
                                 : integ == HaptIntegration::Ppi      ? "-ppi"
                                 : integ == HaptIntegration::PsiTable ? "-table"
+                                : integ == HaptIntegration::Preint   ? "-preint"
                                                                      : "-linear");
       if (!selected(mode, constant)) continue;
       HaptRenderer r({.backend = backend, .sorter = sorter, .interpolation = interp,

@@ -237,7 +237,8 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
     scene.camera.parallel = parallel;
     const ImageRGBA want = parallel ? ReferenceRenderer(RendererOptions{}).render(scene, stats) : ref;
     for (HaptIntegration integration :
-         {HaptIntegration::Ppi, HaptIntegration::PsiTable, HaptIntegration::Linear}) {
+         {HaptIntegration::Ppi, HaptIntegration::PsiTable, HaptIntegration::Linear,
+          HaptIntegration::Preint}) {
       HaptRenderer renderer({.backend = GetParam(), .integration = integration});
       const ImageRGBA got = renderer.render(scene, stats);
       double sum = 0, maxAbs = 0;
@@ -251,6 +252,7 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
       const double rmse = std::sqrt(sum / double(got.pixels.size()));
       const char* name = integration == HaptIntegration::Ppi        ? "ppi"
                          : integration == HaptIntegration::PsiTable ? "table"
+                         : integration == HaptIntegration::Preint   ? "preint"
                                                                     : "linear";
       std::printf("breakpoints vs reference (%s, %s, %s): RMSE %.2e max abs %.2e\n",
                   GetParam().c_str(), parallel ? "ortho" : "perspective", name, rmse, maxAbs);
@@ -258,6 +260,12 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
       if (integration == HaptIntegration::Ppi) {
         EXPECT_LT(rmse, 2e-4);
         EXPECT_LT(maxAbs, 3e-3);
+      }
+      if (integration == HaptIntegration::Preint) {
+        // the 128×128×64 table's interpolation error across this narrow τ = 12 peak
+        // (measured RMSE 3.4e-4, max 5.3e-3; PreintegrationTableTest has the table alone)
+        EXPECT_LT(rmse, 1e-3);
+        EXPECT_LT(maxAbs, 1.5e-2);
       }
       if (integration == HaptIntegration::PsiTable) {  // the table's own error (see TableError)
         EXPECT_LT(rmse, 1e-3);

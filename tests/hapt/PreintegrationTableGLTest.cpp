@@ -100,8 +100,7 @@ protected:
     glProgramUniform4f(program.id(), glGetUniformLocation(program.id(), "uPreintAxes"), axes.x,
                        axes.y, axes.z, axes.w);
     GLTexture tex = uploadTable(t, internalFormat);
-    // TODO(lead): binding::texPreint once it is in gl/Bindings.h (the GLSL defaults to 3).
-    glBindTextureUnit(3, tex.id());
+    glBindTextureUnit(binding::texPreint, tex.id());
     GLBuffer in = GLBuffer::create(), out = GLBuffer::create();
     glNamedBufferStorage(in.id(), GLsizeiptr(inputs.size() * sizeof(glm::vec4)), inputs.data(), 0);
     const GLsizeiptr outBytes = GLsizeiptr(inputs.size() * sizeof(glm::vec4));
