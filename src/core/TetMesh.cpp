@@ -1,6 +1,7 @@
 #include "core/TetMesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -74,7 +75,13 @@ void TetMesh::validate() const {
   }
 }
 
+std::uint64_t TetMesh::Identity::next() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
 void TetMesh::invalidate() {
+  identity_.value = Identity::next();
   neighbors_.reset();
   boundary_.reset();
   bounds_.reset();

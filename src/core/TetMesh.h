@@ -104,7 +104,25 @@ public:
   // Drops every cached derived quantity (call after editing the primary data).
   void invalidate();
 
+  // An id unique to this object and this state of its geometry and cells: every mesh
+  // object gets a new one (copies and moves included) and invalidate() issues another.
+  // Renderers key what they uploaded on it, not on the object's address (a new mesh can
+  // reuse a freed one's address). Scalar changes are tracked by PointArray::revision.
+  std::uint64_t id() const { return identity_.value; }
+
 private:
+  struct Identity {
+    static std::uint64_t next();
+    std::uint64_t value = next();
+    Identity() = default;
+    Identity(const Identity&) : value(next()) {}
+    Identity& operator=(const Identity&) {
+      value = next();
+      return *this;
+    }
+  };
+  Identity identity_;
+
   void buildAdjacency() const;
   bool computeBoundaryConvex() const;
 
