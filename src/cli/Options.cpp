@@ -172,8 +172,9 @@ void addViewOptions(CLI::App& app, ViewOptions& view) {
                  "when the transfer function changes), linear (average tau)")
       ->group(out);
   app.add_option("--cull", view.cull,
-                 "hapt: on (default) leaves out cells whose scalar range has zero opacity "
-                 "under the transfer function before sorting and drawing; off draws all")
+                 "hapt: on (default) leaves out, before sorting and drawing, cells whose "
+                 "scalar range has zero opacity under the transfer function (and holds no "
+                 "iso-value) and blocks of cells outside the view frustum; off draws all")
       ->group(out);
   app.add_option("--threads", view.rendererOptions.threads, "CPU threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber)->group(out);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <map>
 #include <span>
 #include <vector>
@@ -19,7 +21,9 @@
 #include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
+#include "gl/BufferLimits.h"
 #include "hapt/EmptySpaceCulling.h"
+#include "hapt/FrustumCulling.h"
 #include "hapt/PartialPreintegration.h"
 #include "hapt/PreintegrationTable.h"
 #include "sort/Sorter.h"
@@ -94,7 +98,7 @@ struct HaptRenderer::Gpu {
   // Iso-surfaces only: the vertex gradients (vec4 per vertex) of (gradientMesh,
   // gradientArray, gradientRevision), and the sorted values and colours (std140).
   GLBuffer gradients, iso;
-  const TetMesh* gradientMesh = nullptr;
+  std::uint64_t gradientMesh = 0;  // TetMesh::id()
   std::size_t gradientArray = 0, gradientVertexCount = 0;
   std::uint64_t gradientRevision = 0;
   std::size_t isoBytes = 0;
@@ -110,17 +114,17 @@ struct HaptRenderer::Gpu {
   GLTexture preintTable;
   std::unique_ptr<ppi::PreintegrationTable> preint;
   TransferFunction preintTf;
-  const TetMesh* preintMesh = nullptr;
+  std::uint64_t preintMesh = 0;  // TetMesh::id()
   std::size_t preintArray = 0;
   std::uint64_t preintRevision = 0;
   std::size_t transferBytes = 0;
   std::map<std::string, Program> programs;  // by variant
   std::unique_ptr<FloatFramebuffer> framebuffer;
   // what is uploaded
-  const TetMesh* mesh = nullptr;
+  std::uint64_t mesh = 0;  // TetMesh::id() of what is uploaded
   std::size_t array = 0, vertexCount = 0, tetCount = 0;
   std::unique_ptr<Sorter> sorter;
-  const TetMesh* sorterMesh = nullptr;
+  std::uint64_t sorterMesh = 0;  // TetMesh::id() the sorter was prepared for
   std::size_t sorterTetCount = 0;
   // Empty-space culling: the per-cell ranges of the uploaded mesh and array, and the
   // visible cells under the opacity curve of `visibleTf`; `visibleVersion` changes
@@ -133,10 +137,17 @@ struct HaptRenderer::Gpu {
   bool visibleVolume = true;
   bool visibleValid = false;
   std::uint64_t visibleVersion = 0;
-  // The order the last sort left in the order buffer, for this view and visible set.
+  // Frustum culling: the cell blocks of the uploaded mesh, built on first use.
+  CellBlocks blocks;
+  bool blocksValid = false;
+  // The order the last sort left in the order buffer, for this view and visible set;
+  // orderClip is the local-to-clip matrix when frustum culling left cells out (else unset).
   bool orderValid = false;
   SortView orderView;
   std::uint64_t orderVersion = 0;
+  std::optional<glm::dmat4> orderClip;
+  BufferLimits limits;
+  bool limitsKnown = false;
 
   const Program& program(const SceneVariant& variant, const HaptConfig& config) {
     const bool exact = config.interpolation == HaptInterpolation::Exact;
@@ -198,8 +209,26 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   // --- static data, once per mesh and array -------------------------------------------
   auto t0 = Clock::now();
   std::size_t scalarBytes = 0;
-  if (gpu.mesh != &mesh || gpu.array != scene.array || gpu.vertexCount != mesh.vertexCount() ||
+  if (gpu.mesh != mesh.id() || gpu.array != scene.array || gpu.vertexCount != mesh.vertexCount() ||
       gpu.tetCount != mesh.cellCount()) {
+    // Every per-vertex and per-cell array is one shader storage block: a mesh that does
+    // not fit is an Error naming the buffer and the limit before anything is uploaded.
+    if (!gpu.limitsKnown) {
+      gpu.limits = queryBufferLimits();
+      gpu.limitsKnown = true;
+    }
+    const std::string where = "HaptRenderer: " + (mesh.sourcePath.empty() ? std::string("<memory>") : mesh.sourcePath);
+    const std::size_t nv = mesh.vertexCount(), nc = mesh.cellCount();
+    const std::size_t ssbo = gpu.limits.maxShaderStorageBlockSize;
+    checkBufferFits(where + ": the positions buffer (" + std::to_string(nv) + " vertices x 16 bytes)",
+                    bufferBytes(nv, 16), ssbo);
+    checkBufferFits(where + ": the tetrahedra buffer (" + std::to_string(nc) + " cells x 16 bytes)",
+                    bufferBytes(nc, 16), ssbo);
+    checkBufferFits(where + ": the order buffer (" + std::to_string(nc) + " cells x 4 bytes)",
+                    bufferBytes(nc, 4), ssbo);
+    if (nc > std::size_t(std::numeric_limits<GLsizei>::max()))
+      throw Error(where + ": " + std::to_string(nc) + " cells: one draw call takes at most " +
+                  std::to_string(std::numeric_limits<GLsizei>::max()));
     std::vector<glm::vec4> positions(mesh.vertexCount());
     for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = glm::vec4(mesh.positions[v], 1.f);
     gpu.positions = makeBuffer(positions.data(), positions.size() * sizeof(glm::vec4),
@@ -215,11 +244,11 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     gpu.tets = makeBuffer(mesh.tets.data(), mesh.tets.size() * sizeof(Tet), "hapt tets");
     if (!gpu.sorter->onGpu())
       gpu.order = makeBuffer(nullptr, mesh.tets.size() * sizeof(std::uint32_t), "hapt order");
-    gpu.mesh = &mesh;
+    gpu.mesh = mesh.id();
     gpu.array = scene.array;
     gpu.vertexCount = mesh.vertexCount();
     gpu.tetCount = mesh.cellCount();
-    gpu.rangesValid = gpu.visibleValid = gpu.orderValid = false;
+    gpu.rangesValid = gpu.visibleValid = gpu.orderValid = gpu.blocksValid = false;
     ++gpu.visibleVersion;
   } else if (gpu.revision != mesh.arrays[scene.array].revision) {
     // Same mesh and array, new values (a time step): only the scalars go up, into the
@@ -266,7 +295,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   std::size_t gradientBytes = 0;
   if (!iso.empty()) {
     const auto& array = mesh.arrays[scene.array];
-    if (!gpu.gradients || gpu.gradientMesh != &mesh || gpu.gradientArray != scene.array ||
+    if (!gpu.gradients || gpu.gradientMesh != mesh.id() || gpu.gradientArray != scene.array ||
         gpu.gradientVertexCount != mesh.vertexCount() || gpu.gradientRevision != array.revision) {
       const std::vector<glm::vec3>& g = mesh.vertexGradients(scene.array);
       std::vector<glm::vec4> padded(g.size());
@@ -274,9 +303,13 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       gradientBytes = padded.size() * sizeof(glm::vec4);
       if (gpu.gradients && bufferBytes(gpu.gradients) == std::max<std::size_t>(gradientBytes, 16))
         glNamedBufferSubData(gpu.gradients.id(), 0, GLsizeiptr(gradientBytes), padded.data());
-      else
+      else {
+        checkBufferFits("HaptRenderer: " + mesh.sourcePath + ": the gradient buffer (" +
+                            std::to_string(mesh.vertexCount()) + " vertices x 16 bytes)",
+                        gradientBytes, gpu.limits.maxShaderStorageBlockSize);
         gpu.gradients = makeBuffer(padded.data(), gradientBytes, "hapt gradients");
-      gpu.gradientMesh = &mesh;
+      }
+      gpu.gradientMesh = mesh.id();
       gpu.gradientArray = scene.array;
       gpu.gradientVertexCount = mesh.vertexCount();
       gpu.gradientRevision = array.revision;
@@ -328,7 +361,31 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     drawCount = gpu.visible.size();
     if (drawCount < mesh.cellCount()) subset = gpu.visible;
   }
-  stats.setCounter("cells culled", double(mesh.cellCount() - drawCount));
+  const std::size_t emptyCulled = mesh.cellCount() - drawCount;
+  // Frustum culling of cell blocks (hapt/FrustumCulling.h), per view: O(blocks), plus
+  // O(cells kept) when some block is outside.
+  const glm::dmat4 modelView =
+      scene.camera.viewMatrix() * glm::translate(glm::dmat4(1.0), mesh.origin);
+  const glm::dmat4 projectionD =
+      scene.camera.projectionMatrix(double(scene.width) / double(scene.height));
+  std::vector<std::uint32_t> inView;
+  std::optional<glm::dmat4> frustumClip;
+  if (config_.cull && drawCount > 0) {
+    if (!gpu.blocksValid) {
+      gpu.blocks = buildCellBlocks(mesh);
+      gpu.blocksValid = true;
+    }
+    const glm::dmat4 localToClip = projectionD * modelView;
+    const FrustumSelection selection = selectBlocks(gpu.blocks, clipPlanes(localToClip));
+    if (selection.blocksOutside > 0) {
+      inView = cellsInFrustum(gpu.blocks, selection, subset, mesh.cellCount());
+      drawCount = inView.size();
+      subset = inView;
+      frustumClip = localToClip;
+    }
+  }
+  stats.setCounter("cells culled", double(emptyCulled));
+  stats.setCounter("cells outside the view", double(mesh.cellCount() - emptyCulled - drawCount));
   stats.setCounter("cells drawn", double(drawCount));
   stats.addPhase("cull", secondsSince(t0));
 
@@ -336,18 +393,20 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   t0 = Clock::now();
   // The sorter lives as long as the renderer; its view-independent work is redone only
   // for a new mesh.
-  const bool prepare = gpu.sorterMesh != &mesh || gpu.sorterTetCount != mesh.cellCount();
+  const bool prepare = gpu.sorterMesh != mesh.id() || gpu.sorterTetCount != mesh.cellCount();
   if (prepare) {
     gpu.sorter->prepare(mesh);
-    gpu.sorterMesh = &mesh;
+    gpu.sorterMesh = mesh.id();
     gpu.sorterTetCount = mesh.cellCount();
     gpu.orderValid = false;
   }
   const SortView view = sortViewFrom(scene.camera);
   // The order in the buffer is still right when neither the view nor the visible set
   // changed; with nothing visible there is nothing to sort.
+  // With frustum culling the sorted set also depends on the projection (zoom, aspect,
+  // clipping range), which SortView does not hold: compare the clip matrix too.
   const bool reuse = gpu.orderValid && gpu.orderVersion == gpu.visibleVersion &&
-                     sameView(gpu.orderView, view);
+                     sameView(gpu.orderView, view) && gpu.orderClip == frustumClip;
   const bool skipSort = reuse || drawCount == 0;
   std::size_t uploadedBytes = 0;
   if (!skipSort) {
@@ -368,6 +427,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     gpu.orderValid = true;
     gpu.orderView = view;
     gpu.orderVersion = gpu.visibleVersion;
+    gpu.orderClip = frustumClip;
   }
   // The buffer the draw reads the order from: the sorter's own (bitonic, no CPU round
   // trip; sort() ends with the barrier that makes it visible to the draw, and the buffer
@@ -394,9 +454,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const Camera& camera = scene.camera;
   // Camera-relative: view × translate(origin) in double, so the float matrix maps the
   // small mesh-local offsets straight to eye space.
-  const glm::dmat4 modelView = camera.viewMatrix() * glm::translate(glm::dmat4(1.0), mesh.origin);
   const glm::mat4 mv(modelView);
-  const glm::dmat4 projectionD = camera.projectionMatrix(double(scene.width) / double(scene.height));
   const glm::mat4 projection(projectionD);
   // The pixel's ray in eye space, xy = gl_FragCoord.xy·scale + offset (hapt.frag): at
   // depth 1 under perspective, on the camera plane when parallel; both are ndc / diag(P).
@@ -405,8 +463,11 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const glm::vec2 rayOffset(-1.0 / projectionD[0][0], -1.0 / projectionD[1][1]);
   const Program& program = gpu.program(variant, config_);
   stats.notes.push_back("shader variant: hapt [" + variantKey(variant, config_) + "]");
+  if (frustumClip)
+    stats.notes.push_back("cull: " + std::to_string(mesh.cellCount() - emptyCulled - drawCount) +
+                          " cells lie in blocks outside the view frustum");
   if (config_.cull)
-    stats.notes.push_back("cull: " + std::to_string(mesh.cellCount() - drawCount) + " of " +
+    stats.notes.push_back("cull: " + std::to_string(emptyCulled) + " of " +
                           std::to_string(mesh.cellCount()) +
                           (iso.empty() ? std::string(" cells have zero opacity over their scalar range")
                            : scene.volume ? std::string(" cells have zero opacity and no iso-value over their scalar range")
@@ -463,7 +524,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
                                    gpu.preintTf.nodes().begin(), [](const auto& a, const auto& b) {
                                      return a.x == b.x && a.rgb == b.rgb && a.opacity == b.opacity;
                                    });
-    if (!sameTf || gpu.preintMesh != &mesh || gpu.preintArray != scene.array ||
+    if (!sameTf || gpu.preintMesh != mesh.id() || gpu.preintArray != scene.array ||
         gpu.preintRevision != array.revision) {
       const auto t1 = Clock::now();
       // The data's range (clamping a scalar onto a narrower table would change the
@@ -493,7 +554,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       glTextureSubImage3D(gpu.preintTable.id(), 0, 0, 0, 0, t.scalarSamples(), t.scalarSamples(),
                           t.lengthSamples(), GL_RGBA, GL_FLOAT, t.texels().data());
       gpu.preintTf = scene.tf;
-      gpu.preintMesh = &mesh;
+      gpu.preintMesh = mesh.id();
       gpu.preintArray = scene.array;
       gpu.preintRevision = array.revision;
       stats.addPhase("preint table", secondsSince(t1));

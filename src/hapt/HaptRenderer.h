@@ -21,6 +21,9 @@
 // per view. Only the visible cells are sorted (Sorter::sort with the subset) and drawn.
 // The removed cells contribute nothing, so the image is the same; MPVONC treats them as
 // absent (their faces become boundary), see MpvoncSorter's note on subsets.
+// Frustum culling (same switch; hapt/FrustumCulling.h): per view, blocks of 256 cells
+// (Morton order of centroids) whose bounding box lies outside the view frustum are left
+// out of the sort and the draw too; a whole-mesh view loses nothing and pays O(blocks).
 // No re-sort when nothing changed: while the SortView (eye, direction, parallel), the
 // visible set and the mesh stay the same, the uploaded order is drawn again.
 //
@@ -43,7 +46,8 @@
 // time), "readback".
 // Counters: "tets", "gpu bytes", "sorter prepares" (1 on a frame that ran prepare(),
 // else 0), "order bytes uploaded" (0 when the order stays on the GPU or was reused),
-// "scalar bytes uploaded", "cells culled", "cells drawn", "sort skipped" (1 when the last order was reused or
+// "scalar bytes uploaded", "cells culled" (empty space), "cells outside the view" (frustum),
+// "cells drawn", "sort skipped" (1 when the last order was reused or
 // there was nothing to sort), "iso surfaces", "gradient bytes uploaded". A note names
 // the shader variant ("... iso N", "... no-volume").
 #include <memory>
@@ -79,7 +83,7 @@ struct HaptConfig {
   // Profiling only: the fragment stage writes a constant, so a frame costs what the
   // vertex and geometry stages, rasterisation and blending cost (`ptvr_hapt_bench`).
   bool constantFragment = false;
-  // Empty-space culling on the CPU (params "cull" = "on" | "off").
+  // Empty-space and frustum culling on the CPU (params "cull" = "on" | "off").
   bool cull = true;
 };
 
