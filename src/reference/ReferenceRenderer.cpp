@@ -70,6 +70,11 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
   const int tiles = tilesX * tilesY;
   Progress progress(options_.progress, tiles);
   reference::TraceCounters total;
+  // Rays in the mesh's local coordinates: the camera shifted by −origin in double, so a
+  // mesh at 1e7 keeps the precision of its float offsets.
+  Camera localCamera = scene.camera;
+  localCamera.position -= scene.mesh->origin;
+  localCamera.focalPoint -= scene.mesh->origin;
   const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
 #pragma omp parallel num_threads(threads)
   {
@@ -79,8 +84,8 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
       const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       for (int y = y0; y < std::min(y0 + kTile, scene.height); ++y)
         for (int x = x0; x < std::min(x0 + kTile, scene.width); ++x) {
-          const Ray ray = scene.camera.pixelRay(x, y, scene.width, scene.height);
-          const glm::dvec4 c = caster.trace(ray, counters);
+          const Ray ray = localCamera.pixelRay(x, y, scene.width, scene.height);
+          const glm::dvec4 c = caster.traceLocal(ray, counters);
           float* p = image.at(x, y);
           for (int k = 0; k < 4; ++k) p[k] = static_cast<float>(c[k]);
         }

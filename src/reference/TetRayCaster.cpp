@@ -171,6 +171,12 @@ void TetRayCaster::crossSurfaces(const Tet& cell, const double bIn[4], const dou
 }
 
 glm::dvec4 TetRayCaster::trace(const Ray& ray, TraceCounters& counters) const {
+  Ray local = ray;
+  local.origin = ray.origin - mesh_.origin;
+  return traceLocal(local, counters);
+}
+
+glm::dvec4 TetRayCaster::traceLocal(const Ray& ray, TraceCounters& counters) const {
   ++counters.rays;
   RayAccumulator acc;
   if ((!drawVolume_ && surfaces_.empty()) || !(ray.tFar > ray.tNear)) return glm::dvec4(0.0);
@@ -178,7 +184,7 @@ glm::dvec4 TetRayCaster::trace(const Ray& ray, TraceCounters& counters) const {
   // Measure t from the point of the line nearest the mesh centre (the local origin): the
   // edge tests' cross products then stay small even for a camera far away. Lengths, and
   // so the integral, do not depend on where t starts.
-  const glm::dvec3 eye = ray.origin - mesh_.origin;
+  const glm::dvec3 eye = ray.origin;
   const double shift = -glm::dot(eye, d);
   const glm::dvec3 o = eye + shift * d;
   const double tNear = ray.tNear - shift, tFar = ray.tFar - shift;

@@ -63,6 +63,10 @@ public:
 
   // Premultiplied RGBA of the ray (world coordinates, unit direction) over [tNear, tFar].
   glm::dvec4 trace(const Ray& ray, TraceCounters& counters) const;
+  // The same for a ray already in the mesh's local coordinates (origin − mesh.origin): a
+  // caller that builds its rays from a camera shifted by −mesh.origin keeps full precision
+  // for meshes far from the world origin (a world ray origin at 1e7 is rounded to 2e-9).
+  glm::dvec4 traceLocal(const Ray& localRay, TraceCounters& counters) const;
 
   std::size_t boundaryTriangles() const { return bvh_.triangleCount(); }
   // Boundary faces left out of the BVH: those of cells that repeat a vertex, and those of
