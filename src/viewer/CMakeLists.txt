@@ -1,8 +1,11 @@
 # The interactive viewer (`ptvr view`). GL-free parts (camera moves, scripts, frame
 # scheduling) are a library of their own so that their tests need no display.
-add_library(ptvr_viewer_control STATIC CameraControl.cpp Script.cpp)
+# StepLoader (a series' steps decoded on a thread of its own) is GL-free too.
+find_package(Threads REQUIRED)
+add_library(ptvr_viewer_control STATIC CameraControl.cpp Script.cpp StepLoader.cpp)
 target_include_directories(ptvr_viewer_control PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_viewer_control PUBLIC ptvr_core glm::glm PRIVATE ptvr_warnings)
+target_link_libraries(ptvr_viewer_control PUBLIC ptvr_play ptvr_io ptvr_core glm::glm
+  PRIVATE ptvr_warnings Threads::Threads)
 
 if(NOT PTVR_WITH_GLFW)
   return()
@@ -12,6 +15,6 @@ endif()
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(ptvr_viewer STATIC Viewer.cpp ImagePresenter.cpp ContextSwitch.cpp)
 # ptvr_gl is public: ImagePresenter.h holds GL handles.
-target_link_libraries(ptvr_viewer PUBLIC ptvr_viewer_control ptvr_render ptvr_gl ptvr_core
+target_link_libraries(ptvr_viewer PUBLIC ptvr_viewer_control ptvr_play ptvr_io ptvr_render ptvr_gl ptvr_core
   PRIVATE ptvr_image ptvr_sort PkgConfig::GLFW PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS}
   ptvr_warnings)

@@ -46,7 +46,7 @@ const std::vector<std::string>& scriptSetKeys() {
   static const std::vector<std::string> keys = {"tf",     "sorter",    "renderer",
                                                 "interp", "integrate", "opacity",
                                                 "moving", "iso",       "light",
-                                                "volume"};
+                                                "volume", "loop"};
   return keys;
 }
 
@@ -90,10 +90,9 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       bool known = false;
       for (const auto& k : scriptSetKeys()) known = known || k == act.key;
       if (!known) throw Error(act.where + ": set: unknown key '" + act.key + "'; valid: " + keys);
-      if (act.key == "moving" && act.text != "on" && act.text != "off")
-        throw Error(act.where + ": set moving: expected on or off, got '" + act.text + "'");
-      if (act.key == "volume" && act.text != "on" && act.text != "off")
-        throw Error(act.where + ": set volume: expected on or off, got '" + act.text + "'");
+      for (const char* onOff : {"moving", "volume", "loop"})
+        if (act.key == onOff && act.text != "on" && act.text != "off")
+          throw Error(act.where + ": set " + act.key + ": expected on or off, got '" + act.text + "'");
       // iso and light are checked here, so a typo fails before the window opens; "none"
       // removes every iso-surface.
       if (act.key == "iso" && act.text != "none") parseIsoSurfaces(act.where + ": set iso", act.text);
@@ -108,6 +107,13 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       act.a = number(act.where, verb, w[1]);
       if (act.a < 0 || act.a != std::floor(act.a) || act.a > 1e6)
         throw Error(act.where + ": wait-frames: N must be a whole number in 0..1000000, got " + w[1]);
+    } else if (verb == "step" || verb == "play") {
+      expectArgs(act.where, w, 1, verb == "step" ? "step K (a step of the series, 0-based)" : "play N (steps)");
+      act.kind = verb == "step" ? K::Step : K::Play;
+      act.a = number(act.where, verb, w[1]);
+      if (act.a < 0 || act.a != std::floor(act.a) || act.a > 1e9)
+        throw Error(act.where + ": " + verb + ": " + (verb == "step" ? "K" : "N") +
+                    " must be a whole number in 0..1000000000, got " + w[1]);
     } else if (verb == "screenshot" || verb == "window-shot") {
       expectArgs(act.where, w, 1, verb + " PATH");
       act.kind = verb == "screenshot" ? K::Screenshot : K::WindowShot;
@@ -120,8 +126,8 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       act.kind = K::Quit;
     } else {
       throw Error(act.where + ": unknown action '" + verb +
-                  "'; valid: orbit, zoom, pan, reset, set, wait-frames, screenshot, window-shot, "
-                  "camera-out, quit");
+                  "'; valid: orbit, zoom, pan, reset, set, step, play, wait-frames, screenshot, "
+                  "window-shot, camera-out, quit");
     }
     actions.push_back(std::move(act));
   }

@@ -13,14 +13,21 @@
 //   set iso V1[:COLOUR[:OPACITY]],…   replace the iso-surfaces (the --iso syntax); none clears
 //   set light headlight|X,Y,Z[:A,D,S,N]   the iso-surfaces' light (the --light syntax)
 //   set volume on|off    draw the volume, or the iso-surfaces alone
+//   set loop on|off      a time series: wrap around at the last step (play, step keys)
 //   set moving on|off    act as if the camera were being dragged (renders at the
 //                        interactive scale) until off, which refines
+//   step K               a time series: show step K (0-based); the script goes on once
+//                        it is decoded and rendered
+//   play N               a time series: advance N steps, rendering each (wraps around
+//                        with loop on, else stops at the last step; no rate cap)
 //   wait-frames N        draw N more frames before the next action
 //   screenshot PATH      the renderer's full-resolution image (.png over the background, .exr)
 //   window-shot PATH     the window's back buffer, panel included (.png)
 //   camera-out           print the current camera as CLI options on stdout
 //   quit                 end the session
-// Parse errors are Error("<file>:<line>: ...").
+// Parse errors are Error("<file>:<line>: ..."); so are errors while running (an unknown
+// sorter, a step beyond the series, a step that cannot be read: step and play stop the
+// session there rather than skip it, unlike the panel and `ptvr play`).
 #include <string>
 #include <vector>
 
@@ -28,10 +35,11 @@ namespace ptvr::viewer {
 
 struct ScriptAction {
   enum class Kind {
-    Orbit, Zoom, Pan, Reset, Set, WaitFrames, Screenshot, WindowShot, CameraOut, Quit
+    Orbit, Zoom, Pan, Reset, Set, WaitFrames, Screenshot, WindowShot, CameraOut, Quit, Step, Play
   };
   Kind kind = Kind::Quit;
-  double a = 0, b = 0;   // orbit: az, el; zoom: factor; pan: dx, dy; wait-frames: N
+  double a = 0, b = 0;   // orbit: az, el; zoom: factor; pan: dx, dy; wait-frames, play: N;
+                         // step: K
   std::string key;       // set: one of scriptSetKeys()
   std::string text;      // set: value; screenshot / window-shot: path
   std::string where;     // "<file>:<line>", for messages about this action

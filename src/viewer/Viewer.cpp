@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -20,12 +21,15 @@
 #include "core/JoinNames.h"
 #include "gl/WindowContext.h"
 #include "image/ImageIO.h"
+#include "io/Series.h"
+#include "play/RangeScan.h"
 #include "sort/Sorter.h"
 #include "viewer/CameraControl.h"
 #include "viewer/ContextSwitch.h"
 #include "viewer/FrameScheduler.h"
 #include "viewer/ImagePresenter.h"
 #include "viewer/Script.h"
+#include "viewer/StepLoader.h"
 
 namespace ptvr::viewer {
 
@@ -55,6 +59,7 @@ public:
         rangeHi_(config.start.tf.hi()), background_(config.background),
         rendererName_(config.renderer), rendererOptions_(config.rendererOptions) {
     if (!config.scriptPath.empty()) script_ = readScript(config.scriptPath);
+    if (config.series) startSeries(*config.series);
     window_ = createWindowContext(scene_.width, scene_.height, "ptvr view: " + config.title,
                                   /*visible=*/true, defaultGLDebug());
     auto* w = static_cast<GLFWwindow*>(window_->window());
@@ -94,17 +99,19 @@ public:
 
   int run() {
     while (!quit_ && !window_->shouldClose()) {
-      const bool busy = scriptPos_ < script_.size() || waitFrames_ > 0 || scheduler_.next() ||
-                        scheduler_.interacting();
+      const bool busy = (scriptPos_ < script_.size() && !scriptWaiting()) || waitFrames_ > 0 ||
+                        scheduler_.next() || scheduler_.interacting();
       if (busy)
         glfwPollEvents();
       else
-        glfwWaitEventsTimeout(0.25);
+        glfwWaitEventsTimeout(idleTimeout());
       updateInteracting();
       checkResize();
+      updateSeries();
+      if (scriptWait_ && !scriptWaiting()) scriptWait_ = false;
       if (waitFrames_ > 0)
         --waitFrames_;
-      else if (scriptPos_ < script_.size())
+      else if (scriptPos_ < script_.size() && !scriptWaiting())
         runAction(script_[scriptPos_++]);
       if (quit_) break;
       if (const auto scale = scheduler_.next()) renderFrame(*scale);
@@ -230,11 +237,184 @@ private:
     } else if (key == "volume") {
       scene_.volume = value != "off";
       scheduler_.invalidate();
+    } else if (key == "loop") {
+      loop_ = value == "on";
+      requestSteps();
     }
   }
   void resetCamera() {
     scene_.camera = config_.defaultCamera;
     cameraChanged();
+  }
+
+  // --- the time series -------------------------------------------------------------
+  void startSeries(const Series& series) {
+    series_ = &series;
+    seriesMesh_ = std::make_unique<TetMesh>(series.base());
+    seriesMesh_->arrays.at(0).revision = ++revision_;
+    meshKey_ = series.baseTopology();
+    scene_.mesh = seriesMesh_.get();
+    scene_.array = 0;
+    step_ = position_ = series.baseStep();
+    loader_ = std::make_unique<StepLoader>(series);
+    if (config_.tfRange == "global") {
+      std::vector<std::size_t> all(series.size());
+      for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+      scan_ = std::async(std::launch::async, [&series, all] { return scanSeriesRange(series, all); });
+    }
+    requestSteps();
+  }
+  std::size_t stepCount() const { return series_ ? series_->size() : 1; }
+  // The step after (dir +1) or before (dir -1) k, wrapping around when looping.
+  std::optional<std::size_t> following(std::size_t k, int dir) const {
+    const std::size_t n = stepCount();
+    if (dir > 0) {
+      if (k + 1 < n) return k + 1;
+      return loop_ && n > 1 ? std::optional<std::size_t>(0) : std::nullopt;
+    }
+    if (k > 0) return k - 1;
+    return loop_ && n > 1 ? std::optional<std::size_t>(n - 1) : std::nullopt;
+  }
+  // Asks for step k; it is shown once decoded: at once when it already is, else by a
+  // later updateSeries (a script's step always waits for updateSeries, whose errors name
+  // the script line).
+  void goTo(std::size_t k, bool takeNow = true) {
+    if (!series_) return;
+    target_ = k;
+    position_ = k;
+    targetSince_ = Clock::now();
+    targetTried_ = false;
+    if (takeNow) takeTarget();
+    if (target_) requestSteps();
+  }
+  void stepBy(int dir) {
+    playing_ = false;
+    if (const auto k = following(position_, dir)) goTo(*k);
+  }
+  void togglePlay() {
+    if (!series_) return;
+    playing_ = !playing_;
+    nextDue_ = Clock::now();
+    requestSteps();
+  }
+  // What the loader should decode, most urgent first: the step asked for, then the next
+  // steps in playing order (kPrefetchAhead of them), and the one before when paused (so
+  // that stepping either way finds its step decoded).
+  void requestSteps() {
+    if (!loader_) return;
+    constexpr int kPrefetchAhead = 2;
+    std::vector<std::size_t> wanted;
+    if (target_) wanted.push_back(*target_);
+    std::size_t k = position_;
+    for (int i = 0; i < kPrefetchAhead; ++i) {
+      const auto n = following(k, +1);
+      if (!n) break;
+      wanted.push_back(k = *n);
+    }
+    if (!playing_ && scriptPlayLeft_ == 0)
+      if (const auto p = following(position_, -1)) wanted.push_back(*p);
+    loader_->want(wanted);
+  }
+  // Shows the step asked for if it has been decoded; never waits.
+  void takeTarget() {
+    if (!target_) return;
+    std::optional<PrefetchItem> item = loader_->take(*target_);
+    // I/O wait: how long the loop had to go on without the step, from the first time it
+    // looked for it (0 when the loader had it ready).
+    const bool first = !targetTried_;
+    targetTried_ = true;
+    if (!item) {
+      if (first) targetSince_ = Clock::now();
+      return;
+    }
+    ioWait_ = first ? 0.0 : secondsSince(targetSince_);
+    decode_ = item->decodeSeconds;
+    target_.reset();
+    requestSteps();
+    if (!item->data) {
+      const std::string error = "step " + std::to_string(item->step) + ": " + item->error;
+      if (scriptWait_) throw Error(scriptWhere_ + ": " + error);
+      message_ = error;
+      std::cerr << "ptvr view: " << error << "\n";
+      return;
+    }
+    install(*item->data);
+  }
+  // The step's scalars into the mesh on screen, or a new mesh for a new topology (as
+  // Player::install: allocated while the old one lives, so that it is a new object).
+  void install(StepData& data) {
+    if (data.topology == meshKey_ && (!data.mesh || sameTopology(*data.mesh, *seriesMesh_))) {
+      PointArray& a = seriesMesh_->arrays[0];
+      a.values = std::move(data.scalars.values);
+      a.name = std::move(data.scalars.name);
+      a.revision = ++revision_;
+    } else {
+      std::unique_ptr<TetMesh> next;
+      if (data.mesh) {
+        next = std::make_unique<TetMesh>(std::move(*data.mesh));
+        next->arrays.assign(1, std::move(data.scalars));
+      } else {
+        next = std::make_unique<TetMesh>(series_->base());
+        next->arrays[0] = std::move(data.scalars);
+      }
+      next->arrays[0].revision = ++revision_;
+      message_ = "step " + std::to_string(data.step) + ": topology changed (" +
+                 std::to_string(seriesMesh_->cellCount()) + " -> " + std::to_string(next->cellCount()) +
+                 " cells): everything uploaded again";
+      std::cerr << "ptvr view: " << message_ << "\n";
+      meshKey_ = data.topology;
+      scene_.mesh = next.get();
+      seriesMesh_ = std::move(next);
+      ++topologyChanges_;
+      cameraChanged();  // the bounds may differ: new clipping range
+    }
+    step_ = data.step;
+    scheduler_.invalidate();
+  }
+  // Once per loop: the range scan, the step asked for, and playback (the next step is
+  // asked for once the current one has been rendered and, when the rate is capped, is due).
+  void updateSeries() {
+    if (!series_) return;
+    if (scan_.valid() && scan_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      const RangeScan r = scan_.get();
+      for (const auto& e : r.errors) std::cerr << "ptvr view: --tf-range global: skipped " << e << "\n";
+      if (r.scanned > 0) {
+        rangeLo_ = r.range.lo;
+        rangeHi_ = r.range.hi;
+        applyTf();
+        std::cerr << "ptvr view: --tf-range global: [" << r.range.lo << ", " << r.range.hi << "] over "
+                  << r.scanned << " steps\n";
+      }
+    }
+    takeTarget();
+    const bool scripted = scriptPlayLeft_ > 0;
+    if (target_ || (!playing_ && !scripted) || scheduler_.next()) return;
+    if (!scripted && playRate_ > 0 && Clock::now() < nextDue_) return;
+    const auto k = following(position_, +1);
+    if (!k) {  // the last step, not looping
+      playing_ = false;
+      scriptPlayLeft_ = 0;
+      return;
+    }
+    if (scripted) --scriptPlayLeft_;
+    if (playRate_ > 0)
+      nextDue_ = std::max(nextDue_ + std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(1.0 / playRate_)),
+                          Clock::now());
+    goTo(*k);
+  }
+  // A script's step / play waits until its steps are shown; any script waits for the
+  // global range scan (so that its images do not depend on the scan's speed).
+  bool scriptWaiting() const {
+    return series_ && (scan_.valid() || (scriptWait_ && (target_ || scriptPlayLeft_ > 0 || scheduler_.next())));
+  }
+  double idleTimeout() const {
+    if (!series_ || (!playing_ && !target_ && !scan_.valid() && scriptPlayLeft_ == 0)) return 0.25;
+    if (playing_ && !target_ && playRate_ > 0) {
+      const double due = std::chrono::duration<double>(nextDue_ - Clock::now()).count();
+      return std::clamp(due, 0.001, 0.25);
+    }
+    return 0.002;  // waiting for the loader or the scan
   }
 
   // --- rendering -----------------------------------------------------------------
@@ -275,6 +455,8 @@ private:
     os << std::fixed << std::setprecision(2) << "frame " << framesRendered_ << ": " << s.width << "x"
        << s.height << " (scale " << lastScale_ << "), render " << renderSeconds_ * 1e3
        << " ms, present (composite + upload) " << uploadSeconds_ * 1e3 << " ms;";
+    if (series_)
+      os << " step " << step_ << ", io wait " << ioWait_ * 1e3 << " ms, decode " << decode_ * 1e3 << " ms;";
     for (const auto& [name, sec] : lastStats_.phases) os << " " << name << " " << sec * 1e3 << " ms";
     std::cerr << os.str() << "\n";
   }
@@ -334,6 +516,7 @@ private:
     ImGui::SetNextWindowBgAlpha(0.8f);
     ImGui::Begin("ptvr view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::PushItemWidth(160);
+    drawTimePanel();
     const auto& entries = RendererRegistry::instance().entries();
     std::string name = rendererName_;
     if (combo("renderer", name, RendererRegistry::instance().names())) runGuarded([&] { set("renderer", name); });
@@ -405,6 +588,12 @@ private:
       for (const auto& [phase, sec] : lastStats_.phases) ImGui::Text("%-10s %8.2f ms", phase.c_str(), sec * 1e3);
       ImGui::Text("%-10s %8.2f ms  (the renderer's wall time)", "render", renderSeconds_ * 1e3);
       ImGui::Text("%-10s %8.2f ms  (composite + texture upload)", "present", uploadSeconds_ * 1e3);
+      if (series_) {
+        ImGui::Text("%-10s %8.2f ms  (step %zu: shown late by, waiting for the loader)", "io wait",
+                    ioWait_ * 1e3, step_);
+        ImGui::Text("%-10s %8.2f ms  (the loader thread's read + decode)", "decode", decode_ * 1e3);
+        if (topologyChanges_ > 0) ImGui::Text("topology changes %d", topologyChanges_);
+      }
       for (const auto& [counter, v] : lastStats_.counters) ImGui::Text("%s: %.10g", counter.c_str(), v);
       ImGui::Text("frames rendered %d (%d reduced), window frames %d", framesRendered_, reducedFrames_,
                   windowFrames_);
@@ -416,6 +605,36 @@ private:
       ImGui::TextUnformatted(keyBindings().c_str());
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::End();
+  }
+  // Time controls: the step and its time, play/pause, step, loop, scrub, the rate cap.
+  void drawTimePanel() {
+    if (!series_ || !ImGui::CollapsingHeader("time", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const std::size_t n = series_->size();
+    ImGui::Text("step %zu of %zu (0..%zu), time %.6g", step_, n, n - 1, series_->step(step_).time);
+    if (ImGui::Button("|<")) {
+      playing_ = false;
+      goTo(0);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("<")) stepBy(-1);
+    ImGui::SameLine();
+    if (ImGui::Button(playing_ ? "pause" : "play ")) togglePlay();
+    ImGui::SameLine();
+    if (ImGui::Button(">")) stepBy(+1);
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) {
+      playing_ = false;
+      goTo(n - 1);
+    }
+    ImGui::SameLine();
+    if (ImGui::Checkbox("loop", &loop_)) requestSteps();
+    int k = int(position_);
+    if (ImGui::SliderInt("step", &k, 0, int(n - 1)) && k >= 0 && std::size_t(k) != position_) goTo(std::size_t(k));
+    ImGui::SliderFloat("rate", &playRate_, 0.0f, 60.0f, playRate_ > 0 ? "%.1f steps/s" : "as fast as it renders");
+    if (target_) ImGui::Text("decoding step %zu ...", *target_);
+    if (scan_.valid()) ImGui::TextUnformatted("tf range: scanning every step ...");
+    ImGui::Text("%s: %s", series_->kindName().c_str(), series_->spec().c_str());
+    ImGui::Separator();
   }
   // Iso-surfaces: add, remove, drag the value; colour, opacity; the light; volume on/off.
   void drawIsoPanel() {
@@ -564,8 +783,14 @@ private:
     cameraChanged();
   }
   void onKey(int key, int action, int /*mods*/) {
-    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+    if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {  // held down: keeps stepping
+      stepBy(key == GLFW_KEY_LEFT ? -1 : +1);
+      return;
+    }
+    if (action != GLFW_PRESS) return;
     switch (key) {
+      case GLFW_KEY_SPACE: togglePlay(); break;
       case GLFW_KEY_R: resetCamera(); break;
       case GLFW_KEY_S: runGuarded([&] { keyScreenshot(); }); break;
       case GLFW_KEY_H:
@@ -606,10 +831,33 @@ private:
         case K::WindowShot: pendingWindowShot_ = a.text; break;
         case K::CameraOut: printCamera(); break;
         case K::Quit: quit_ = true; break;
+        case K::Step:
+          requireSeries(a);
+          if (std::size_t(a.a) >= stepCount())
+            throw Error("step: " + std::to_string(std::size_t(a.a)) + ": the series has " +
+                        std::to_string(stepCount()) + " steps (0.." + std::to_string(stepCount() - 1) + ")");
+          playing_ = false;
+          scriptWhere_ = a.where;
+          scriptWait_ = true;
+          goTo(std::size_t(a.a), /*takeNow=*/false);
+          break;
+        case K::Play:
+          requireSeries(a);
+          playing_ = false;
+          scriptWhere_ = a.where;
+          scriptWait_ = true;
+          scriptPlayLeft_ = int(a.a);
+          requestSteps();
+          break;
       }
     } catch (const Error& e) {
       throw Error(a.where + ": " + e.what());
     }
+  }
+  void requireSeries(const ScriptAction& a) const {
+    if (!series_)
+      throw Error(std::string(a.kind == ScriptAction::Kind::Step ? "step" : "play") +
+                  ": the viewer shows one mesh, not a time series");
   }
   // The view as CLI options: the camera and size, and the iso-surfaces, light and volume
   // when they differ from the defaults (quoted for a POSIX shell).
@@ -658,6 +906,27 @@ private:
   std::string message_;
   std::string violations_;
 
+  // The time series (config_.series): the mesh on screen is ours.
+  const Series* series_ = nullptr;
+  std::unique_ptr<TetMesh> seriesMesh_;
+  std::unique_ptr<StepLoader> loader_;
+  TopologyKey meshKey_;
+  std::uint64_t revision_ = 0;
+  std::size_t step_ = 0;               // the step on screen
+  std::size_t position_ = 0;           // the step last asked for (playback goes on from it)
+  std::optional<std::size_t> target_;  // asked for, not decoded yet
+  Clock::time_point targetSince_ = Clock::now();
+  bool targetTried_ = false;           // takeTarget looked for target_ at least once
+  Clock::time_point nextDue_ = Clock::now();
+  bool playing_ = false, loop_ = true;
+  float playRate_ = 10.0f;             // steps per second at most; 0: as fast as it renders
+  double ioWait_ = 0, decode_ = 0;     // of the step on screen
+  int topologyChanges_ = 0;
+  std::future<RangeScan> scan_;        // --tf-range global
+  int scriptPlayLeft_ = 0;             // a script's `play N`: steps still to show
+  bool scriptWait_ = false;            // a script's step / play is not done yet
+  std::string scriptWhere_;
+
   Drag drag_ = Drag::None;
   double cursorX_ = 0, cursorY_ = 0;
   Clock::time_point lastMotion_ = Clock::now();
@@ -670,6 +939,8 @@ std::string keyBindings() {
          "  shift+left, middle drag   pan\n"
          "  wheel, right drag zoom\n"
          "  r                 reset to the default camera\n"
+         "  space             play / pause (a time series)\n"
+         "  left, right       step back / forward (held: keeps stepping)\n"
          "  s                 screenshot (the renderer's image, PNG)\n"
          "  h                 show / hide these keys\n"
          "  q, Escape         quit\n";

@@ -3,6 +3,13 @@
 // renderer registry (the same Renderer `ptvr render` uses, so the picture equals the
 // headless render of the same view by construction), composited over the background and
 // shown in a GLFW window, with a Dear ImGui panel on top. Renders on demand only.
+//
+// Over a time series (io/Series.h) the panel gets time controls (play/pause, step,
+// loop, a scrub slider). Steps are decoded ahead on a thread of their own (StepLoader)
+// and the render loop never waits for one: a step is shown once it is decoded, its
+// scalars replacing those of the viewer's one TetMesh (PointArray::revision bumped, so
+// renderers upload only the scalars); a step with another topology gets a new mesh, as
+// in play/Player.
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -10,6 +17,10 @@
 #include "core/Camera.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
+
+namespace ptvr {
+class Series;
+}
 
 namespace ptvr::viewer {
 
@@ -26,6 +37,13 @@ struct ViewerConfig {
   bool cameraOut = false;         // print the camera as CLI options at exit
   std::string screenshotPrefix = "ptvr-view";  // key `s` writes <prefix>-<n>.png
   bool stats = false;             // print every frame's stats on stderr
+  // A time series to play (must outlive the viewer; null: one mesh, start.mesh). The
+  // viewer then shows its own copy of series->base() (one array); start.mesh is unused.
+  const Series* series = nullptr;
+  // Transfer-function range over the series, as `ptvr play --tf-range`: "first" and
+  // "fixed" keep start.tf's range (makeScene fitted it), "global" rescales it to
+  // min..max over every step once a background scan has read them (scripts wait for it).
+  std::string tfRange = "first";
 };
 
 // The key bindings, one per line (printed by `h`).

@@ -1,7 +1,8 @@
 # The viewer: GL-free camera moves, scripts and scheduling (cpu), and a scripted window
 # session under Xvfb compared with the headless render of the same view (gl).
 ptvr_add_test(viewer_control_test LABELS cpu
-  SOURCES CameraControlTest.cpp ScriptTest.cpp FrameSchedulerTest.cpp LIBS ptvr_viewer_control)
+  SOURCES CameraControlTest.cpp ScriptTest.cpp FrameSchedulerTest.cpp StepLoaderTest.cpp
+  LIBS ptvr_viewer_control ptvr_io)
 if(NOT TARGET ptvr_viewer)
   return()
 endif()
@@ -14,6 +15,17 @@ add_test(NAME viewer.view_vs_render COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_F
   -P "${CMAKE_CURRENT_SOURCE_DIR}/view_vs_render.cmake")
 set_tests_properties(viewer.view_vs_render PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
   TIMEOUT 180)
+
+# The same over a time series: step, play (with and without loop), each screenshot equal
+# to the headless render of that step's file.
+if(TARGET ptvr_make_series)
+  add_test(NAME viewer.view_series_vs_render COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
+    -DMAKE_SERIES=$<TARGET_FILE:ptvr_make_series> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUT_DIR=${PTVR_TEST_OUTPUT}/viewer -DMESH=${PROJECT_SOURCE_DIR}/meshes/post.vtk
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/view_series_vs_render.cmake")
+  set_tests_properties(viewer.view_series_vs_render PROPERTIES LABELS gl
+    SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 180)
+endif()
 
 # A script error names the file and the line, before any window opens.
 add_test(NAME viewer.script_error COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>

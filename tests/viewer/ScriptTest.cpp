@@ -63,8 +63,8 @@ std::string errorOf(const std::string& text) {
 
 TEST(ScriptTest, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf("reset\nspin 3\n"),
-            "s.txt:2: unknown action 'spin'; valid: orbit, zoom, pan, reset, set, wait-frames, "
-            "screenshot, window-shot, camera-out, quit");
+            "s.txt:2: unknown action 'spin'; valid: orbit, zoom, pan, reset, set, step, play, "
+            "wait-frames, screenshot, window-shot, camera-out, quit");
   EXPECT_EQ(errorOf("orbit 1\n"), "s.txt:1: orbit takes 2 arguments: orbit DAZ DEL (degrees)");
   EXPECT_EQ(errorOf("\n\norbit 1 x\n"), "s.txt:3: orbit: 'x' is not a finite number");
   EXPECT_EQ(errorOf("zoom 0\n"), "s.txt:1: zoom: the factor must be positive, got 0");
@@ -72,7 +72,7 @@ TEST(ScriptTest, ErrorsNameFileAndLine) {
             "s.txt:1: wait-frames: N must be a whole number in 0..1000000, got 1.5");
   EXPECT_EQ(errorOf("set colour red\n"),
             "s.txt:1: set: unknown key 'colour'; valid: tf, sorter, renderer, interp, integrate, "
-            "opacity, moving, iso, light, volume");
+            "opacity, moving, iso, light, volume, loop");
   EXPECT_EQ(errorOf("set moving maybe\n"), "s.txt:1: set moving: expected on or off, got 'maybe'");
   EXPECT_EQ(errorOf("set volume maybe\n"), "s.txt:1: set volume: expected on or off, got 'maybe'");
   EXPECT_EQ(errorOf("set iso 0.5:mauve\n").rfind("s.txt:1: set iso: '0.5:mauve': item 1", 0), 0u)
@@ -82,6 +82,30 @@ TEST(ScriptTest, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf("set iso none\nset iso 0.2,0.4:red\nset light headlight\n"), "no error");
   EXPECT_EQ(errorOf("screenshot\n"), "s.txt:1: screenshot takes 1 argument: screenshot PATH");
   EXPECT_EQ(errorOf("quit now\n"), "s.txt:1: quit takes 0 arguments: quit");
+}
+
+TEST(ScriptTest, ParsesTimeSeriesActions) {
+  const auto a = parseScript("step 3\nplay 5\nset loop off\nset loop on\nstep 0\n", "t.txt");
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[0].kind, K::Step);
+  EXPECT_EQ(a[0].a, 3);
+  EXPECT_EQ(a[0].where, "t.txt:1");
+  EXPECT_EQ(a[1].kind, K::Play);
+  EXPECT_EQ(a[1].a, 5);
+  EXPECT_EQ(a[2].kind, K::Set);
+  EXPECT_EQ(a[2].key, "loop");
+  EXPECT_EQ(a[2].text, "off");
+  EXPECT_EQ(a[3].text, "on");
+  EXPECT_EQ(a[4].a, 0);
+}
+
+TEST(ScriptTest, TimeSeriesErrorsNameFileAndLine) {
+  EXPECT_EQ(errorOf("step\n"), "s.txt:1: step takes 1 argument: step K (a step of the series, 0-based)");
+  EXPECT_EQ(errorOf("play 1 2\n"), "s.txt:1: play takes 1 argument: play N (steps)");
+  EXPECT_EQ(errorOf("reset\nstep -1\n"), "s.txt:2: step: K must be a whole number in 0..1000000000, got -1");
+  EXPECT_EQ(errorOf("play 2.5\n"), "s.txt:1: play: N must be a whole number in 0..1000000000, got 2.5");
+  EXPECT_EQ(errorOf("step two\n"), "s.txt:1: step: 'two' is not a finite number");
+  EXPECT_EQ(errorOf("set loop yes\n"), "s.txt:1: set loop: expected on or off, got 'yes'");
 }
 
 TEST(ScriptTest, MissingFileIsNamed) {

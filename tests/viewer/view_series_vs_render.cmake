@@ -1,0 +1,139 @@
+# The viewer over a time series: a script goes to a step, plays on (wrapping around with
+# loop on, stopping at the last step with loop off) and takes screenshots; each must equal
+# the headless `ptvr render` of that step's file with the same camera (camera-out).
+# The series: ptvr_make_series on MESH, 4 steps, opened through its .pvd; then a series
+# whose topology changes at step 2.
+# Inputs: PTVR, MAKE_SERIES, SOURCE_DIR, OUT_DIR, MESH.
+#
+# Tolerance: as view_vs_render.cmake (same renderer, same size, a camera through %.17g:
+# one 8-bit step on at most 0.1% of the pixels). The transfer function is fixed to the
+# series' range [0,1] on both sides (--scalar-range), so that the step's own range, which
+# `render` would fit a preset to, plays no part.
+set(dir "${OUT_DIR}/series")
+file(REMOVE_RECURSE "${dir}")
+file(MAKE_DIRECTORY "${dir}")
+execute_process(COMMAND "${MAKE_SERIES}" "${MESH}" "${dir}/steps" --steps 4
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ptvr_make_series failed (${rc}):\n${err}")
+endif()
+
+set(script "${dir}/script.txt")
+file(WRITE "${script}" "# written by tests/viewer/view_series_vs_render.cmake
+set loop on
+step 2
+wait-frames 1
+screenshot ${dir}/view_step2.png
+window-shot ${dir}/view_series_window.png
+wait-frames 1
+camera-out
+# 2 -> 3 -> 0 -> 1
+play 3
+screenshot ${dir}/view_step1.png
+set loop off
+step 3
+# stays at the last step
+play 2
+screenshot ${dir}/view_step3.png
+quit
+")
+
+set(launcher "")
+if("$ENV{DISPLAY}" STREQUAL "" AND "$ENV{WAYLAND_DISPLAY}" STREQUAL "")
+  find_program(XVFB_RUN xvfb-run)
+  if(NOT XVFB_RUN)
+    message("SKIPPED: no DISPLAY and no xvfb-run (Debian package xvfb): cannot open a window")
+    return()
+  endif()
+  set(launcher "${XVFB_RUN}" -a -s "-screen 0 1024x768x24")
+endif()
+set(common --tf default --scalar-range 0,1 --background 0.1,0.1,0.15)
+execute_process(COMMAND ${launcher} "${PTVR}" view "${dir}/steps/run.pvd" --size 320,240 ${common}
+  --tf-range fixed --stats --script "${script}"
+  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 150)
+message("ptvr view: rc ${rc}\n--- stdout\n${out}--- stderr\n${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ptvr view --script on a series failed (${rc})")
+endif()
+if(NOT err MATCHES "step 2, io wait [0-9.]+ ms, decode [0-9.]+ ms")
+  message(FATAL_ERROR "--stats printed no per-frame io wait / decode for the series")
+endif()
+string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
+if(camera STREQUAL "")
+  message(FATAL_ERROR "camera-out printed no --camera-position line")
+endif()
+separate_arguments(camera_args UNIX_COMMAND "${camera}")
+
+# The steps must differ, or the comparisons below would not show that the viewer moved.
+execute_process(COMMAND "${PTVR}" compare "${dir}/view_step1.png" "${dir}/view_step2.png"
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "steps 1 and 2 look the same: the series does not test stepping")
+endif()
+foreach(k 2 1 3)
+  set(shot "${dir}/view_step${k}.png")
+  set(rendered "${dir}/render_step${k}.png")
+  if(NOT EXISTS "${shot}")
+    message(FATAL_ERROR "ptvr view did not write ${shot}")
+  endif()
+  execute_process(COMMAND "${PTVR}" render "${dir}/steps/run_000${k}.vtu" ${common} ${camera_args}
+    -o "${rendered}" WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ptvr render of step ${k} failed (${rc}):\n${err}")
+  endif()
+  execute_process(COMMAND "${PTVR}" compare "${shot}" "${rendered}"
+    --max-abs 0.004 --rmse 0.0005 --max-fraction 0.001 --diff "${dir}/diff_step${k}.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
+  message("step ${k}: ${cout}${cerr}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the viewer's screenshot of step ${k} differs from ptvr render of its file")
+  endif()
+endforeach()
+
+# A topology change (steps 2.. drop cells): the viewer builds a new mesh for step 3 and
+# again for step 0 (reached by looping); both must equal the render of their files. The
+# viewer keeps the base step's transfer function, whose unit distance makeScene derives
+# from the base mesh's size and cell count; --unit-distance fixes it on both sides.
+execute_process(COMMAND "${MAKE_SERIES}" "${MESH}" "${dir}/topo" --steps 4 --topology-change 2
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ptvr_make_series --topology-change failed (${rc}):\n${err}")
+endif()
+file(WRITE "${script}" "# written by tests/viewer/view_series_vs_render.cmake
+step 3
+screenshot ${dir}/topo_step3.png
+camera-out
+play 1
+screenshot ${dir}/topo_step0.png
+quit
+")
+list(APPEND common --unit-distance 0.3)
+execute_process(COMMAND ${launcher} "${PTVR}" view "${dir}/topo/run.pvd" --size 240,180 ${common}
+  --script "${script}"
+  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 150)
+message("ptvr view (topology change): rc ${rc}\n--- stdout\n${out}--- stderr\n${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ptvr view --script on a series with a topology change failed (${rc})")
+endif()
+if(NOT err MATCHES "step 3: topology changed .*step 0: topology changed")
+  message(FATAL_ERROR "the viewer did not report the two topology changes")
+endif()
+string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
+separate_arguments(camera_args UNIX_COMMAND "${camera}")
+foreach(k 3 0)
+  set(rendered "${dir}/topo_render_step${k}.png")
+  execute_process(COMMAND "${PTVR}" render "${dir}/topo/run_000${k}.vtu" ${common} ${camera_args}
+    -o "${rendered}" WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ptvr render of step ${k} (topology series) failed (${rc}):\n${err}")
+  endif()
+  execute_process(COMMAND "${PTVR}" compare "${dir}/topo_step${k}.png" "${rendered}"
+    --max-abs 0.004 --rmse 0.0005 --max-fraction 0.001 --diff "${dir}/topo_diff_step${k}.png"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
+  message("topology series, step ${k}: ${cout}${cerr}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the viewer's screenshot of step ${k} (after a topology change) differs from ptvr render of its file")
+  endif()
+endforeach()
