@@ -69,9 +69,11 @@ inline glm::dvec4 shadeIsoSurface(const IsoSurface& iso, const Light& light, glm
   const double g = glm::length(gradient);
   glm::dvec3 n = g > 0 ? gradient / g : e;
   if (glm::dot(n, e) < 0) n = -n;
-  const glm::dvec3 h = glm::normalize(l + e);
+  // A light exactly opposite the eye makes l + e vanish: no highlight then (not NaN).
+  const glm::dvec3 lh = l + e;
+  const double lhLength = glm::length(lh);
   const double diffuse = glm::max(glm::dot(n, l), 0.0);
-  const double nh = glm::max(glm::dot(n, h), 0.0);
+  const double nh = lhLength > 0 ? glm::max(glm::dot(n, lh / lhLength), 0.0) : 0.0;
   const double specular = nh > 0 ? std::pow(nh, light.shininess) : 0.0;
   const glm::dvec3 rgb =
       iso.color * (light.ambient + light.diffuse * diffuse) + glm::dvec3(light.specular * specular);

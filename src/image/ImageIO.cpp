@@ -12,6 +12,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/Error.h"
+#include "core/TempFileGuard.h"
 
 namespace ptvr {
 
@@ -52,6 +53,7 @@ void writeImage(const ImageRGBA& img, const std::string& path, glm::vec3 backgro
                 std::to_string(img.width) + "x" + std::to_string(img.height));
   // Keep the extension last so that OIIO picks the format from the temporary's name.
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + ext;
+  const TempFileGuard guard(tmp);  // a signal while writing removes the temporary
   try {
     if (ext == ".png") {
       std::vector<unsigned char> rgb(std::size_t(img.width) * std::size_t(img.height) * 3);

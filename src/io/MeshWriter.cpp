@@ -17,7 +17,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "core/Error.h"
-#include "io/TempFileGuard.h"
+#include "core/TempFileGuard.h"
 #include "io/VtkCapture.h"
 
 namespace ptvr {
@@ -70,7 +70,7 @@ void writeVtu(const TetMesh& mesh, const std::string& path) {
   namespace fs = std::filesystem;
   mesh.validate();
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const io::TempFileGuard guard(tmp);  // SIGINT/SIGTERM while writing: the temporary goes too
+  const TempFileGuard guard(tmp);  // SIGINT/SIGTERM while writing: the temporary goes too
   auto grid = toVtk(mesh);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   io::VtkCapture capture;

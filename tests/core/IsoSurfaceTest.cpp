@@ -2,6 +2,8 @@
 // hand-computed values.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 
@@ -90,6 +92,10 @@ TEST(IsoShade, BlinnPhongHeadOn) {
   // light behind the surface: ambient only, no specular
   const glm::dvec4 e = shadeIsoSurface(iso, light, {0, 0, 1}, {0, 0, 1}, {0, 0, -1});
   EXPECT_NEAR(e.r, 1.0 * light.ambient * 0.5, 1e-12);
+  // a light exactly opposite the eye: no highlight, and no NaN
+  const glm::dvec4 g = shadeIsoSurface(iso, light, {1, 0, 0}, {0, 0, 1}, {0, 0, -1});
+  EXPECT_TRUE(std::isfinite(g.r) && std::isfinite(g.a));
+  EXPECT_NEAR(g.r, 1.0 * light.ambient * 0.5, 1e-12);
   // zero gradient: the normal faces the viewer
   const glm::dvec4 f = shadeIsoSurface(iso, light, {0, 0, 0}, {0, 0, 1}, {0, 0, 1});
   EXPECT_NEAR(glm::length(c - f), 0.0, 1e-12);

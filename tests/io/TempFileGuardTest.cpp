@@ -1,4 +1,4 @@
-// io/TempFileGuard.h: SIGINT/SIGTERM while an output's temporary is open removes the
+// core/TempFileGuard.h: SIGINT/SIGTERM while an output's temporary is open removes the
 // temporary and still kills the process with that signal.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/TempFileGuard.h"
+#include "core/TempFileGuard.h"
 #include "TestFiles.h"
 
 namespace ptvr {
@@ -14,7 +14,7 @@ namespace {
 
 void writeAndDie(const std::string& path, int sig) {
   std::ofstream(path) << "partial";
-  const io::TempFileGuard guard(path);
+  const TempFileGuard guard(path);
   std::raise(sig);
 }
 
@@ -31,7 +31,7 @@ TEST(TempFileGuardDeathTest, SignalRemovesTheTemporary) {
 TEST(TempFileGuardTest, EndedGuardLeavesFilesAlone) {
   const auto dir = test::scratchDir();
   const std::string path = (dir / "kept.txt").string();
-  { const io::TempFileGuard guard(path); }
+  { const TempFileGuard guard(path); }
   std::ofstream(path) << "kept";
   EXPECT_TRUE(std::filesystem::exists(path));
 }

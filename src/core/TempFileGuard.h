@@ -7,7 +7,7 @@
 // on first use) unlinks every registered name, restores the previous disposition and
 // re-raises the signal, so the process still dies of it (exit status 128 + n).
 //
-// Header-only so that any writer can use it (io::writeVtu, image::writeImage) without a
+// Header-only so that any writer can use it (writeVtu, writeImage) without a
 // link dependency. At most kSlots temporaries at once; more are simply not guarded.
 #include <array>
 #include <atomic>
@@ -17,7 +17,7 @@
 
 #include <unistd.h>
 
-namespace ptvr::io {
+namespace ptvr {
 
 class TempFileGuard {
 public:
@@ -89,4 +89,4 @@ private:
   int slot_ = -1;
 };
 
-}  // namespace ptvr::io
+}  // namespace ptvr
