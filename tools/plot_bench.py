@@ -2,7 +2,9 @@
 """Plot `ptvr bench` results: image error (RMSE against the exact reference, log) against
 median frame time (log), one panel per scene, one marker per mode, the Pareto front
 (no other mode is both faster and more accurate) drawn as a line and its modes ringed.
-The reference's own time is a dashed vertical line.
+The reference's own time is a dashed vertical line. In a playback scene (one with
+"series") the time is the render loop's per frame (io wait + render, after the first
+frame) and the error that of the last frame against the reference of the last step.
 
     python3 tools/plot_bench.py bench-out/results.json -o bench-out/error_vs_time.png
 """
@@ -99,11 +101,17 @@ def main():
         ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
         ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
         ax.xaxis.set_minor_formatter(NullFormatter())
+        if ys and max(ys) / min(ys) < 10:  # no decade inside the range: label 1, 2, 5 too
+            ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+            ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.2g}"))
         ax.yaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("median frame time (ms)")
         ax.set_ylabel("RMSE vs reference (premultiplied RGBA)")
         w, h = s["size"]
-        ax.set_title(f'{s["name"]}: {s["cells"]:,} tets, {w}x{h}', fontsize=10)
+        title = f'{s["name"]}: {s["cells"]:,} tets, {w}x{h}'
+        if "series" in s:  # a playback scene: time = the render loop per frame
+            title += f', playback of {s.get("series_steps", "?")} steps'
+        ax.set_title(title, fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
 
     handles = [plt.Line2D([], [], color=style[n][0], marker=style[n][1], ls="", label=n) for n in modes]

@@ -4,6 +4,7 @@
 // collects the results for Results.h. GL enters only through the renderers.
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,22 @@ struct PhaseSummary {
   Summary seconds;
 };
 
+// A playback row (a scene with "series", issue #8): the series played through
+// play/Player.h with one prefetch depth. Means are over the rendered frames after the
+// first (the first, with the renderer's set-up and the whole upload, is the warm-up), as
+// is steadyRate; `frame` is the render loop's time per frame (io wait + render).
+struct PlaybackResult {
+  std::size_t prefetch = 0;
+  std::size_t steps = 0, rendered = 0, failed = 0, topologyChanges = 0;
+  double ioWait = 0, decode = 0, upload = 0, sort = 0, draw = 0, other = 0, write = 0, frame = 0;
+  double wallSeconds = 0;  // play() from start to the last frame written
+  double steadyRate = 0;   // frames/s after the first frame (PlayReport::steadyRate)
+  double wallRate = 0;     // rendered frames / wallSeconds
+  double staticSeconds = 0, staticRate = 0;  // Player::staticFrameSeconds (0: not measured)
+  double peakPrefetchMiB = 0;
+  double playbackOverStatic() const { return staticRate > 0 ? steadyRate / staticRate : 0; }
+};
+
 struct ModeResult {
   std::string mode, renderer, sorter;
   std::map<std::string, std::string> params;
@@ -48,10 +65,17 @@ struct ModeResult {
   // frame was bit-identical ("" if none): shows parameters that change nothing.
   std::string imageHash, sameImageAs;
   std::vector<std::string> notes;
+  std::optional<PlaybackResult> playback;  // only on playback rows
 };
 
 struct SceneResult {
   std::string name, mesh, array;
+  std::string iso;  // formatIsoSurfaces of the scene ("" without), for the table
+  bool volume = true;
+  // Playback scenes: the series spec, its step count, and the step the reference shows
+  // (the last; each playback row's last frame is compared with it).
+  std::string series;
+  std::size_t seriesSteps = 0, referenceStep = 0;
   std::size_t cells = 0;
   int width = 0, height = 0;
   std::string referenceHash, referencePath;
@@ -67,7 +91,10 @@ struct BenchReport {
   std::vector<std::string> skipped;  // "name: why"
 };
 
-// Renders the reference of `scene` (or loads it from DIR/cache), then every mode.
+// Renders the reference of `scene` (or loads it from DIR/cache), then every mode (those
+// matching the scene's own "modes", when it has them). A playback scene instead plays its
+// series in every mode once per prefetch depth (frames to DIR/frames/<scene>/<mode>/), and
+// measures the static rate once per mode; the reference is that of the last step.
 // Writes a table line per mode to `table` and progress lines to `progress`. A mode that
 // throws is reported with its message as status; the bench goes on.
 BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<BenchMode>& modes,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/IsoSurface.h"
 #include "image/ImageIO.h"
 
 namespace ptvr::bench {
@@ -67,6 +68,23 @@ std::string referenceKeyText(const ReferenceInputs& in, const Scene& scene) {
          " " + num(n.opacity) + "\n";
   s += "camera: " + scene.camera.toOptions() + "\n";
   s += "size: " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + "\n";
+  // Iso-surface lines only when they shape the image, so the keys of scenes without
+  // them (and their cached references) are what they were before iso-surfaces existed.
+  if (!scene.isoSurfaces.empty()) {
+    s += "iso: " + formatIsoSurfaces(scene.isoSurfaces) + "\n";
+    // formatIsoSurfaces rounds colours to bytes (a palette colour is not byte-exact) and
+    // values to 9 digits: the exact figures as well.
+    for (const auto& iso : scene.isoSurfaces)
+      s += "iso surface: " + num(iso.value) + " " + num(iso.color.r) + " " + num(iso.color.g) + " " +
+           num(iso.color.b) + " " + num(iso.opacity) + "\n";
+    const Light& l = scene.light;
+    s += "light: " +
+         (l.headlight ? std::string("headlight")
+                      : "point " + num(l.position.x) + " " + num(l.position.y) + " " + num(l.position.z)) +
+         " material " + num(l.ambient) + " " + num(l.diffuse) + " " + num(l.specular) + " " +
+         num(l.shininess) + "\n";
+  }
+  if (!scene.volume) s += "volume: off\n";
   return s;
 }
 

@@ -1,7 +1,9 @@
 #include "bench/Results.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -63,6 +65,50 @@ nlohmann::json summaryJson(const Summary& s) {
 // JSON has no infinity: PSNR of identical images is written as null.
 nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+// The playback columns, appended after the others only when a row has them, so files
+// without playback keep their columns (issue #8); times in ms, rates in frames/s.
+const char* const kPlaybackColumns =
+    ",play_prefetch,play_steps,play_rendered,play_failed,play_topology_changes,"
+    "play_mean_io_wait_ms,play_mean_decode_ms,play_mean_upload_ms,play_mean_sort_ms,"
+    "play_mean_draw_ms,play_mean_other_ms,play_mean_write_ms,play_mean_frame_ms,play_wall_ms,"
+    "play_rate_fps,play_wall_rate_fps,static_frame_ms,static_rate_fps,play_over_static,"
+    "play_peak_prefetch_mib";
+
+std::string playbackFields(const std::optional<PlaybackResult>& p) {
+  if (!p) return std::string(std::count(kPlaybackColumns, kPlaybackColumns + std::strlen(kPlaybackColumns), ','), ',');
+  std::string out = "," + std::to_string(p->prefetch) + "," + std::to_string(p->steps) + "," +
+                    std::to_string(p->rendered) + "," + std::to_string(p->failed) + "," +
+                    std::to_string(p->topologyChanges);
+  for (double v : {p->ioWait, p->decode, p->upload, p->sort, p->draw, p->other, p->write, p->frame,
+                   p->wallSeconds})
+    out += "," + num(v * 1e3);
+  out += "," + num(p->steadyRate) + "," + num(p->wallRate) + ",";
+  if (p->staticRate > 0) out += num(p->staticSeconds * 1e3);
+  out += ",";
+  if (p->staticRate > 0) out += num(p->staticRate) + "," + num(p->playbackOverStatic());
+  else out += ",";
+  out += "," + num(p->peakPrefetchMiB);
+  return out;
+}
+
+nlohmann::json playbackJson(const PlaybackResult& p) {
+  return {{"prefetch", p.prefetch},
+          {"steps", p.steps},
+          {"rendered", p.rendered},
+          {"failed", p.failed},
+          {"topology_changes", p.topologyChanges},
+          {"mean_ms", {{"io wait", p.ioWait * 1e3}, {"decode", p.decode * 1e3},
+                       {"upload", p.upload * 1e3}, {"sort", p.sort * 1e3}, {"draw", p.draw * 1e3},
+                       {"other", p.other * 1e3}, {"write", p.write * 1e3}, {"frame", p.frame * 1e3}}},
+          {"wall_ms", p.wallSeconds * 1e3},
+          {"rate_fps", p.steadyRate},
+          {"wall_rate_fps", p.wallRate},
+          {"static_frame_ms", p.staticRate > 0 ? nlohmann::json(p.staticSeconds * 1e3) : nlohmann::json()},
+          {"static_rate_fps", p.staticRate > 0 ? nlohmann::json(p.staticRate) : nlohmann::json()},
+          {"play_over_static", p.staticRate > 0 ? nlohmann::json(p.playbackOverStatic()) : nlohmann::json()},
+          {"peak_prefetch_mib", p.peakPrefetchMiB}};
+}
+
 }  // namespace
 
 std::string resultsCsv(const BenchReport& report) {
@@ -84,7 +130,12 @@ std::string resultsCsv(const BenchReport& report) {
   }
   out += ",rmse,psnr_db,max_abs,fraction_over_1_255,bench_visibility_violations,peak_rss_mib";
   for (const auto& c : counters) out += "," + column(c);
-  out += ",image_hash,same_image_as,reference_hash\n";
+  bool anyPlayback = false;
+  for (const auto& s : report.scenes)
+    for (const auto& r : s.modes) anyPlayback = anyPlayback || r.playback.has_value();
+  out += ",image_hash,same_image_as,reference_hash";
+  if (anyPlayback) out += kPlaybackColumns;
+  out += "\n";
   for (const auto& s : report.scenes)
     for (const auto& r : s.modes) {
       out += field(s.name) + "," + field(r.mode) + "," + (r.isReference ? "1" : "0") + "," +
@@ -122,7 +173,9 @@ std::string resultsCsv(const BenchReport& report) {
         out += ',';
         if (v) out += num(*v);
       }
-      out += "," + r.imageHash + "," + field(r.sameImageAs) + "," + s.referenceHash + "\n";
+      out += "," + r.imageHash + "," + field(r.sameImageAs) + "," + s.referenceHash;
+      if (anyPlayback) out += playbackFields(r.playback);
+      out += "\n";
     }
   return out;
 }
@@ -143,6 +196,13 @@ std::string resultsJson(const BenchReport& report) {
                                      {"path", s.referencePath},
                                      {"ms", s.referenceSeconds * 1e3},
                                      {"cached", s.referenceCached}}}};
+    if (!s.iso.empty()) js["iso"] = s.iso;
+    if (!s.volume) js["volume"] = false;
+    if (!s.series.empty()) {
+      js["series"] = s.series;
+      js["series_steps"] = s.seriesSteps;
+      js["reference"]["step"] = s.referenceStep;
+    }
     js["modes"] = nlohmann::json::array();
     for (const auto& r : s.modes) {
       nlohmann::json jm{{"mode", r.mode},         {"renderer", r.renderer},
@@ -171,6 +231,7 @@ std::string resultsJson(const BenchReport& report) {
       jm["counters"] = c;
       jm["bench_visibility_violations"] =
           r.benchViolations >= 0 ? nlohmann::json(r.benchViolations) : nlohmann::json();
+      if (r.playback) jm["playback"] = playbackJson(*r.playback);
       js["modes"].push_back(jm);
     }
     j["scenes"].push_back(js);

@@ -1,5 +1,7 @@
 #include "bench/SceneFile.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/IsoSurface.h"
 #include "core/JoinNames.h"
 #include "core/TransferFunction.h"
 
@@ -80,8 +83,126 @@ const std::set<std::string>& knownKeys() {
       "name",          "mesh",       "q",           "format",        "array",
       "time_step",     "tf",         "scalar_range", "unit_distance", "size",
       "azimuth",       "elevation",  "zoom",        "parallel",      "parallel_scale",
-      "camera_position", "focal_point", "view_up",  "view_angle",    "clipping_range"};
+      "camera_position", "focal_point", "view_up",  "view_angle",    "clipping_range",
+      "iso",           "light",      "volume",      "modes",         "series",
+      "prefetch",      "static_frames"};
   return keys;
+}
+
+std::string formatNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// One "iso" list item (a number or {"value", "color", "opacity"}) as CLI text.
+std::string isoItemText(const std::string& where, const json& item) {
+  if (item.is_number()) return formatNumber(item.get<double>());
+  if (!item.is_object())
+    throw Error(where + ": expected a number or an object {\"value\", \"color\", \"opacity\"}, got " +
+                typeName(item));
+  std::string value, color, opacity;
+  for (const auto& [k, v] : item.items()) {
+    if (k == "value") {
+      if (!v.is_number()) throw Error(where + ": 'value': expected a number, got " + typeName(v));
+      value = formatNumber(v.get<double>());
+    } else if (k == "color" || k == "colour") {
+      if (v.is_string()) {
+        color = v.get<std::string>();
+      } else if (v.is_array() && v.size() == 3 &&
+                 std::all_of(v.begin(), v.end(), [](const json& c) { return c.is_number(); })) {
+        char buf[8];
+        int rgb[3];
+        for (int c = 0; c < 3; ++c) {
+          const double x = v[std::size_t(c)].get<double>();
+          if (!(x >= 0 && x <= 1)) throw Error(where + ": '" + k + "': components must lie in [0, 1]");
+          rgb[c] = int(std::lround(x * 255.0));
+        }
+        std::snprintf(buf, sizeof buf, "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+        color = buf;
+      } else {
+        throw Error(where + ": '" + k + "': expected a name, #rrggbb or [r, g, b]");
+      }
+    } else if (k == "opacity") {
+      if (!v.is_number()) throw Error(where + ": 'opacity': expected a number, got " + typeName(v));
+      opacity = formatNumber(v.get<double>());
+    } else {
+      throw Error(where + ": '" + k + "': unknown key; valid: value, color, opacity");
+    }
+  }
+  if (value.empty()) throw Error(where + ": 'value': missing");
+  if (color.find_first_of(",:") != std::string::npos)
+    throw Error(where + ": 'color': '" + color + "' is not a colour");
+  std::string text = value;
+  if (!color.empty() || !opacity.empty()) text += ":" + color;
+  if (!opacity.empty()) text += ":" + opacity;
+  return text;
+}
+
+// "iso" as the --iso text, checked by the CLI's own parser.
+std::string isoText(const Where& w, const std::string& key, const json& v) {
+  std::string text;
+  if (v.is_string()) {
+    text = v.get<std::string>();
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      text += (i ? "," : "") + isoItemText(w.at(key) + ": item " + std::to_string(i + 1), v[i]);
+  } else {
+    throw Error(w.at(key) + ": expected the --iso text or a list of surfaces, got " + typeName(v));
+  }
+  parseIsoSurfaces(w.at(key), text);
+  return text;
+}
+
+// "light" as the --light text, checked by the CLI's own parser.
+std::string lightText(const Where& w, const std::string& key, const json& v) {
+  std::string text;
+  if (v.is_string()) {
+    text = v.get<std::string>();
+  } else if (v.is_array()) {
+    text = numberList(w, key, v, 3);
+  } else if (v.is_object()) {
+    std::string position = "headlight", material;
+    for (const auto& [k, m] : v.items()) {
+      const std::string at = w.at(key) + ": '" + k + "'";
+      if (k == "position") {
+        if (m.is_string() && m.get<std::string>() == "headlight") position = "headlight";
+        else if (m.is_array()) position = numberList(w, key + "." + k, m, 3);
+        else throw Error(at + ": expected \"headlight\" or [x, y, z]");
+      } else if (k == "material") {
+        if (m.is_array()) {
+          material = numberList(w, key + "." + k, m, 4);
+        } else if (m.is_object()) {
+          const char* names[] = {"ambient", "diffuse", "specular", "shininess"};
+          Light defaults;
+          double values[] = {defaults.ambient, defaults.diffuse, defaults.specular, defaults.shininess};
+          for (const auto& [mk, mv] : m.items()) {
+            const auto it = std::find(std::begin(names), std::end(names), mk);
+            if (it == std::end(names))
+              throw Error(at + ": '" + mk + "': unknown key; valid: ambient, diffuse, specular, shininess");
+            if (!mv.is_number()) throw Error(at + ": '" + mk + "': expected a number, got " + typeName(mv));
+            values[it - std::begin(names)] = mv.get<double>();
+          }
+          for (double x : values) material += (material.empty() ? "" : ",") + formatNumber(x);
+        } else {
+          throw Error(at + ": expected [ambient, diffuse, specular, shininess] or an object");
+        }
+      } else {
+        throw Error(at + ": unknown key; valid: position, material");
+      }
+    }
+    text = position + (material.empty() ? "" : ":" + material);
+  } else {
+    throw Error(w.at(key) + ": expected \"headlight\", [x, y, z] or an object, got " + typeName(v));
+  }
+  parseLight(w.at(key), text);
+  return text;
+}
+
+std::size_t wholeNumber(const Where& w, const std::string& key, const json& v, long long max) {
+  if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > max)
+    throw Error(w.at(key) + ": expected a whole number in 0.." + std::to_string(max));
+  return std::size_t(v.get<long long>());
 }
 
 void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
@@ -138,6 +259,27 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
       throw Error(w.at(key) + ": must lie in (0, 180) degrees");
   } else if (key == "clipping_range") {
     cam.clippingRange = numberList(w, key, v, 2);
+  } else if (key == "iso") {
+    view.iso.iso = isoText(w, key, v);
+  } else if (key == "light") {
+    view.iso.light = lightText(w, key, v);
+  } else if (key == "volume") {
+    if (!v.is_boolean()) throw Error(w.at(key) + ": expected true or false, got " + typeName(v));
+    view.iso.volume = v.get<bool>() ? "on" : "off";
+  } else if (key == "modes") {
+    s.modes = string(w, key, v);
+  } else if (key == "series") {
+    s.series = resolvePath(string(w, key, v), baseDir, sharedDir);
+  } else if (key == "prefetch") {
+    s.prefetch.clear();
+    if (v.is_array()) {
+      for (const auto& e : v) s.prefetch.push_back(wholeNumber(w, key, e, 1000));
+      if (s.prefetch.empty()) throw Error(w.at(key) + ": expected at least one depth");
+    } else {
+      s.prefetch.push_back(wholeNumber(w, key, v, 1000));
+    }
+  } else if (key == "static_frames") {
+    s.staticFrames = int(wholeNumber(w, key, v, 1000));
   } else {
     throw Error(w.at(key) + ": unknown key; valid: " + joinNames(knownKeys()));
   }
@@ -172,7 +314,7 @@ std::vector<BenchScene> parseSceneFileText(const std::string& text, const std::s
     if (doc.contains("defaults")) {
       defaults = &doc["defaults"];
       if (!defaults->is_object()) throw Error(source + ": key 'defaults': expected an object");
-      for (const char* k : {"name", "mesh"})
+      for (const char* k : {"name", "mesh", "series"})
         if (defaults->contains(k))
           throw Error(source + ": defaults: key '" + std::string(k) + "': belongs to each scene");
     }
@@ -196,7 +338,19 @@ std::vector<BenchScene> parseSceneFileText(const std::string& text, const std::s
     const Where w{source, sceneLabel};
     applyObject(w, item, s, baseDir, sharedDir);
     if (s.name.empty()) throw Error(w.at("name") + ": missing");
-    if (s.view.mesh.path.empty()) throw Error(w.at("mesh") + ": missing");
+    if (s.isPlayback()) {
+      if (!s.view.mesh.path.empty())
+        throw Error(w.at("series") + ": give either mesh (a static scene) or series (playback), not both");
+      if (s.view.mesh.timeStep != 0)
+        throw Error(w.at("time_step") + ": a series plays all its steps; time_step is for a mesh");
+    } else {
+      if (s.view.mesh.path.empty()) throw Error(w.at("mesh") + ": missing");
+      for (const char* k : {"prefetch", "static_frames"})
+        if (item.contains(k))  // in "defaults" it serves the playback scenes only
+          throw Error(w.at(k) + ": only for a playback scene (one with series)");
+    }
+    if (s.view.iso.volume == "off" && s.view.iso.iso.empty())
+      throw Error(w.at("volume") + ": false draws nothing without iso-surfaces (key 'iso')");
     if (!names.insert(s.name).second) throw Error(w.at("name") + ": the name is used twice");
     out.push_back(std::move(s));
   }
@@ -217,6 +371,13 @@ std::vector<std::string> missingFiles(const BenchScene& scene) {
   std::error_code ec;
   for (const auto* p : {&scene.view.mesh.path, &scene.view.mesh.qFile})
     if (!p->empty() && !fs::exists(*p, ec)) out.push_back(*p);
+  if (scene.isPlayback()) {
+    // A printf pattern names no file itself: its folder must exist (Series::open then
+    // reports missing steps).
+    const bool pattern = scene.series.find('%') != std::string::npos;
+    const fs::path need = pattern ? fs::path(scene.series).parent_path() : fs::path(scene.series);
+    if (!need.empty() && !fs::exists(need, ec)) out.push_back(need.string());
+  }
   return out;
 }
 

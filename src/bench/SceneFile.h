@@ -13,9 +13,22 @@
 //   name (required, unique), mesh (required), q, format, array, time_step,
 //   tf, scalar_range [lo,hi], unit_distance, size [w,h],
 //   azimuth, elevation, zoom, parallel, parallel_scale, camera_position [x,y,z],
-//   focal_point [x,y,z], view_up [x,y,z], view_angle, clipping_range [near,far].
-// Paths (mesh, q, and tf when it is not a shipped preset) are relative to the scene
-// file's folder; "${shared}" expands to the shared meshes folder. An unknown key, a
+//   focal_point [x,y,z], view_up [x,y,z], view_angle, clipping_range [near,far],
+//   iso (--iso: the CLI text "v1[:colour[:opacity]],..." or a list of numbers and
+//        {"value", "color" (name, #rrggbb or [r,g,b] in 0..1), "opacity"} objects),
+//   light (--light: "headlight", "x,y,z[:a,d,s,n]", [x,y,z], or {"position": "headlight"
+//        or [x,y,z], "material": [ambient, diffuse, specular, shininess] or an object
+//        with those keys}), volume (--volume: true, or false for the iso-surfaces alone).
+// Bench-only keys:
+//   modes: comma-separated globs; this scene runs only the selected modes that match;
+//   series (instead of mesh): a time series, anything io/Series.h Series::open accepts
+//        (a .pvd, a printf pattern run_%04d.vtu, a numbered file, or one file with
+//        "array" a glob over its arrays). The scene is then a playback scenario: every
+//        mode plays the series through play/Player.h once per prefetch depth;
+//   prefetch (series only): a depth or a list of depths, default [0, 2];
+//   static_frames (series only): frames for the static rate (Player::staticFrameSeconds), default 3.
+// Paths (mesh, series, q, and tf when it is not a shipped preset) are relative to the
+// scene file's folder; "${shared}" expands to the shared meshes folder. An unknown key, a
 // wrong type or a missing required key is an Error naming the file, the scene and the key.
 #include <string>
 #include <vector>
@@ -27,6 +40,13 @@ namespace ptvr::bench {
 struct BenchScene {
   std::string name;
   cli::ViewOptions view;  // mesh paths resolved; renderer fields unused
+  std::string modes;      // globs over mode names; "" = every selected mode
+  // Playback scenario (issue #8): the series spec (view.mesh.path is then empty;
+  // view.mesh.qFile, format and array are the series' options).
+  std::string series;
+  std::vector<std::size_t> prefetch{0, 2};
+  int staticFrames = 3;
+  bool isPlayback() const { return !series.empty(); }
 };
 
 // Parses scene-file text; `source` names it in messages, `baseDir` resolves relative
@@ -36,7 +56,8 @@ std::vector<BenchScene> parseSceneFileText(const std::string& text, const std::s
                                            const std::string& sharedDir);
 std::vector<BenchScene> readSceneFile(const std::string& path, const std::string& sharedDir);
 
-// The files a scene needs that do not exist (mesh, q), for "skipped" warnings.
+// The files a scene needs that do not exist (mesh, q; for a series its file, or the
+// folder of a pattern), for "skipped" warnings.
 std::vector<std::string> missingFiles(const BenchScene& scene);
 
 }  // namespace ptvr::bench

@@ -1,6 +1,7 @@
 // `ptvr bench`: error against run time. Every scene of a scene file in every mode
 // (renderer × sorter × renderer parameter), against the exact reference (cached); a table
-// on stdout, progress on stderr, CSV + JSON + a plot in the output folder.
+// on stdout, progress on stderr, CSV + JSON + a plot in the output folder. Scenes with a
+// "series" are playback scenarios (play/Player.h, with and without prefetch).
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -93,7 +94,8 @@ Run addBenchCommand(CLI::App& app) {
                   "Comma-separated globs over mode names (e.g. 'hapt/radix/*'); 'reference' "
                   "adds the reference itself as a check (default: all modes)");
   cmd->add_option("--scenes", o->scenes, "Comma-separated globs over scene names (default: all)");
-  cmd->add_option("--frames", o->frames, "Frames per mode; the first is the warm-up")
+  cmd->add_option("--frames", o->frames,
+                  "Frames per mode; the first is the warm-up (a playback scene plays its series once)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("-o,--output", o->outDir, "Output folder (results.csv, results.json, "
                                             "error_vs_time.png, cache/)")
@@ -119,7 +121,9 @@ Run addBenchCommand(CLI::App& app) {
       std::cout << "scenes (" << o->sceneFile << "):\n";
       for (const auto& s : scenes) {
         const auto missing = bench::missingFiles(s);
-        std::cout << "  " << s.name << "  " << s.view.mesh.path
+        std::cout << "  " << s.name << "  "
+                  << (s.isPlayback() ? "series " + s.series : s.view.mesh.path)
+                  << (s.modes.empty() ? "" : "  (modes " + s.modes + ")")
                   << (missing.empty() ? "" : "  (missing: skipped)") << "\n";
       }
       return 0;

@@ -11,6 +11,8 @@
 
 #include "bench/BenchRunner.h"
 #include "bench/Results.h"
+#include "io/MeshReader.h"
+#include "io/MeshWriter.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 
@@ -90,4 +92,108 @@ TEST(BenchRunTest, ReferenceAgainstItselfIsExactAndIsCached) {
   EXPECT_EQ(j["scenes"][0]["modes"][1]["error"]["rmse"], 0.0);
   EXPECT_TRUE(j["scenes"][0]["modes"][1]["error"]["psnr_db"].is_null());  // +inf
   EXPECT_EQ(j["scenes"][0]["reference"]["cached"], true);
+}
+
+// Issue #6: an iso-surface scene gets a reference of its own (another cache key) that the
+// reference mode matches exactly; issue #8: a playback scene (a series of 3 steps as
+// arrays of one file) played with the reference renderer, with and without prefetch,
+// matches the reference of its last step exactly and reports the per-phase means and
+// the rates, in CSV and JSON.
+TEST(BenchRunTest, IsoAndPlaybackScenes) {
+  registerReference();
+  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-run-play";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string post = std::string(PTVR_SOURCE_DIR) + "/meshes/post.vtk";
+  {
+    ReadOptions ro;
+    ro.arrays = {"Pressure"};
+    TetMesh mesh = readMesh(post, ro);
+    const std::vector<float> p = mesh.arrays.at(mesh.arrayIndex("Pressure")).values;
+    mesh.arrays.clear();
+    for (int k = 0; k < 3; ++k) {
+      std::vector<float> v = p;
+      for (auto& x : v) x *= 1.0f + 0.25f * float(k);
+      mesh.arrays.push_back({"s_" + std::to_string(k), v});
+    }
+    writeVtu(mesh, (dir / "series.vtu").string());
+  }
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [24, 24], "azimuth": 30}, "scenes": [
+      {"name": "plain", "mesh": ")" << post << R"(", "array": "Pressure"},
+      {"name": "iso", "mesh": ")" << post << R"(", "array": "Pressure",
+       "iso": [{"value": 1.0, "color": "orange", "opacity": 0.6}], "light": [1, 2, 30]},
+      {"name": "play", "series": "series.vtu", "array": "s_*", "prefetch": [0, 1],
+       "static_frames": 1}]})";
+  const auto scenes = readSceneFile(sceneFile.string(), "");
+  BenchConfig config;
+  config.frames = 1;
+  config.outDir = (dir / "out").string();
+  config.referenceOptions.threads = 2;
+  std::ostringstream table, progress;
+  const BenchReport report = runBench(scenes, benchModes("reference"), config, table, progress);
+  ASSERT_EQ(report.scenes.size(), 3u) << progress.str();
+
+  const SceneResult& plain = report.scenes[0];
+  const SceneResult& iso = report.scenes[1];
+  EXPECT_NE(iso.referenceHash, plain.referenceHash);
+  EXPECT_EQ(iso.iso, "1:#ff8000:0.6");
+  ASSERT_EQ(iso.modes.size(), 2u);
+  EXPECT_EQ(iso.modes[1].error.rmse, 0.0);
+  EXPECT_NE(iso.modes[1].imageHash, plain.modes[1].imageHash);  // the surface shows
+
+  const SceneResult& play = report.scenes[2];
+  EXPECT_EQ(play.seriesSteps, 3u);
+  EXPECT_EQ(play.referenceStep, 2u);
+  EXPECT_EQ(play.array, "s_2");
+  ASSERT_EQ(play.modes.size(), 3u);  // the reference row, prefetch 0 and 1
+  for (std::size_t i = 1; i < 3; ++i) {
+    const ModeResult& m = play.modes[i];
+    SCOPED_TRACE(m.mode);
+    ASSERT_EQ(m.status, "ok");
+    ASSERT_TRUE(m.playback.has_value());
+    const PlaybackResult& p = *m.playback;
+    EXPECT_EQ(p.prefetch, i - 1);
+    EXPECT_EQ(p.steps, 3u);
+    EXPECT_EQ(p.rendered, 3u);
+    EXPECT_EQ(p.failed, 0u);
+    EXPECT_EQ(m.timedFrames, 2);  // the first frame is the warm-up
+    EXPECT_GT(p.draw + p.other, 0.0);
+    EXPECT_GT(p.frame, 0.0);
+    EXPECT_GT(p.steadyRate, 0.0);
+    EXPECT_GT(p.staticRate, 0.0);  // measured once per mode, shared by both rows
+    EXPECT_GT(p.write, 0.0);
+    EXPECT_EQ(m.error.rmse, 0.0);  // the last frame shows the last step's scalars
+    EXPECT_TRUE(fs::exists(fs::path(config.outDir) / "frames" / "play" /
+                           ("reference_prefetch" + std::to_string(i - 1)) / "0002.png"));
+  }
+  EXPECT_EQ(play.modes[1].mode, "reference/play/prefetch=0");
+  EXPECT_EQ(play.modes[2].playback->staticRate, play.modes[1].playback->staticRate);
+  EXPECT_NE(table.str().find("play/s"), std::string::npos);
+
+  const std::string csv = resultsCsv(report);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",reference_hash,play_prefetch,"), std::string::npos);
+  EXPECT_NE(header.find(",play_mean_io_wait_ms,"), std::string::npos);
+  EXPECT_NE(header.find(",play_over_static,"), std::string::npos);
+  EXPECT_NE(header.find(",io_wait_median_ms,"), std::string::npos);
+  // Every row has as many fields as the header (no quoted commas in these rows).
+  std::istringstream rows(csv);
+  std::string line;
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
+  while (std::getline(rows, line)) EXPECT_EQ(fields(line), fields(header)) << line;
+  const auto j = nlohmann::json::parse(resultsJson(report));
+  const auto& jp = j["scenes"][2];
+  EXPECT_EQ(jp["series_steps"], 3);
+  EXPECT_EQ(jp["reference"]["step"], 2);
+  EXPECT_EQ(jp["modes"][1]["playback"]["prefetch"], 0);
+  EXPECT_TRUE(jp["modes"][1]["playback"]["mean_ms"].contains("io wait"));
+  EXPECT_GT(jp["modes"][1]["playback"]["play_over_static"].get<double>(), 0.0);
+  EXPECT_EQ(j["scenes"][1]["iso"], "1:#ff8000:0.6");
+  EXPECT_FALSE(j["scenes"][0].contains("playback"));
+  EXPECT_FALSE(j["scenes"][0]["modes"][1].contains("playback"));
+  // Without a playback row the CSV has no playback columns (files stay as they were).
+  BenchReport still = report;
+  still.scenes.resize(2);
+  EXPECT_EQ(resultsCsv(still).find("play_"), std::string::npos);
 }

@@ -5,6 +5,7 @@
 
 #include "bench/SceneFile.h"
 #include "core/Error.h"
+#include "core/IsoSurface.h"
 
 using namespace ptvr::bench;
 
@@ -143,4 +144,115 @@ TEST(BenchSceneFileTest, HostileFilesAreErrors) {
     EXPECT_NE(msg.find("scenes.json"), std::string::npos) << msg;
     EXPECT_NE(msg.find(part), std::string::npos) << msg;
   }
+}
+
+// Iso-surface keys (issue #6) fill the same IsoOptions as --iso, --light and --volume.
+TEST(BenchSceneFileTest, ReadsIsoLightAndVolume) {
+  const auto scenes = parse(R"([
+      {"name": "text", "mesh": "m.vtk", "iso": "0.3:red:0.5,0.7", "light": "1,2,3:0.1,0.8,0.2,20",
+       "volume": false},
+      {"name": "list", "mesh": "m.vtk",
+       "iso": [0.25, {"value": 0.5, "color": "#00ff00"}, {"value": 0.75, "opacity": 0.4},
+               {"value": 1, "color": [1, 0.5, 0], "opacity": 1}],
+       "light": [4, 5, 6]},
+      {"name": "object", "mesh": "m.vtk", "iso": [0.5],
+       "light": {"position": "headlight", "material": {"specular": 0.5, "shininess": 10}}},
+      {"name": "plain", "mesh": "m.vtk"}])");
+  ASSERT_EQ(scenes.size(), 4u);
+  EXPECT_EQ(scenes[0].view.iso.iso, "0.3:red:0.5,0.7");
+  EXPECT_EQ(scenes[0].view.iso.light, "1,2,3:0.1,0.8,0.2,20");
+  EXPECT_EQ(scenes[0].view.iso.volume, "off");
+  const auto surfaces = ptvr::parseIsoSurfaces("iso", scenes[1].view.iso.iso);
+  ASSERT_EQ(surfaces.size(), 4u);
+  EXPECT_DOUBLE_EQ(surfaces[0].value, 0.25);
+  EXPECT_EQ(surfaces[0].color, ptvr::isoPaletteColor(0));
+  EXPECT_EQ(surfaces[1].color, glm::dvec3(0, 1, 0));
+  EXPECT_EQ(surfaces[2].color, ptvr::isoPaletteColor(2));
+  EXPECT_DOUBLE_EQ(surfaces[2].opacity, 0.4);
+  EXPECT_NEAR(surfaces[3].color.g, 128.0 / 255.0, 1e-12);
+  EXPECT_EQ(scenes[1].view.iso.light, "4,5,6");
+  EXPECT_EQ(scenes[1].view.iso.volume, "on");
+  const auto light = ptvr::parseLight("light", scenes[2].view.iso.light);
+  EXPECT_TRUE(light.headlight);
+  EXPECT_DOUBLE_EQ(light.specular, 0.5);
+  EXPECT_DOUBLE_EQ(light.shininess, 10);
+  EXPECT_DOUBLE_EQ(light.ambient, ptvr::Light{}.ambient);
+  EXPECT_EQ(scenes[3].view.iso.iso, "");  // the CLI defaults
+  EXPECT_EQ(scenes[3].view.iso.light, "headlight");
+  EXPECT_EQ(scenes[3].view.iso.volume, "on");
+}
+
+TEST(BenchSceneFileTest, IsoErrorsNameTheFileTheSceneAndTheKey) {
+  auto starts = [](const std::string& msg, const std::string& prefix) {
+    return msg.rfind(prefix, 0) == 0;
+  };
+  EXPECT_TRUE(starts(errorOf(R"([{"name": "a", "mesh": "m", "iso": "0.5:purpleish"}])"),
+                     "scenes.json: scene 'a': key 'iso': "));
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "iso": [{"color": "red"}]}])"),
+            "scenes.json: scene 'a': key 'iso': item 1: 'value': missing");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "iso": [0.1, {"value": 1, "colr": "red"}]}])"),
+            "scenes.json: scene 'a': key 'iso': item 2: 'colr': unknown key; valid: value, color, opacity");
+  EXPECT_TRUE(starts(errorOf(R"([{"name": "a", "mesh": "m", "iso": [{"value": 1, "opacity": 2}]}])"),
+                     "scenes.json: scene 'a': key 'iso': "));
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "iso": 3}])"),
+            "scenes.json: scene 'a': key 'iso': expected the --iso text or a list of surfaces, got number");
+  EXPECT_TRUE(starts(errorOf(R"([{"name": "a", "mesh": "m", "light": "sun"}])"),
+                     "scenes.json: scene 'a': key 'light': "));
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "light": [1, 2]}])"),
+            "scenes.json: scene 'a': key 'light': expected a list of 3 numbers");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "light": {"where": "headlight"}}])"),
+            "scenes.json: scene 'a': key 'light': 'where': unknown key; valid: position, material");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "volume": "off"}])"),
+            "scenes.json: scene 'a': key 'volume': expected true or false, got string");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "volume": false}])"),
+            "scenes.json: scene 'a': key 'volume': false draws nothing without iso-surfaces (key 'iso')");
+  // Unknown keys are still reported, and the list of valid ones names the new keys.
+  const std::string unknown = errorOf(R"([{"name": "a", "mesh": "m", "isos": "1"}])");
+  EXPECT_TRUE(starts(unknown, "scenes.json: scene 'a': key 'isos': unknown key; valid: "));
+  for (const char* k : {"iso", "light", "volume", "series", "prefetch", "static_frames", "modes"})
+    EXPECT_NE(unknown.find(std::string(k) + ","), std::string::npos) << k;
+}
+
+// Playback scenarios (issue #8): "series" instead of "mesh".
+TEST(BenchSceneFileTest, ReadsPlaybackScenes) {
+  const auto scenes = parse(R"({"defaults": {"size": [32, 32], "prefetch": [0, 1, 4]}, "scenes": [
+      {"name": "play", "series": "${shared}/o2/run.pvd", "static_frames": 2,
+       "modes": "hapt/radix/*"},
+      {"name": "glob", "series": "one.vtu", "array": "field_*", "prefetch": 2},
+      {"name": "still", "mesh": "m.vtk"}]})");
+  ASSERT_EQ(scenes.size(), 3u);
+  EXPECT_TRUE(scenes[0].isPlayback());
+  EXPECT_EQ(scenes[0].series, "/data/shared/o2/run.pvd");
+  EXPECT_TRUE(scenes[0].view.mesh.path.empty());
+  EXPECT_EQ(scenes[0].prefetch, (std::vector<std::size_t>{0, 1, 4}));
+  EXPECT_EQ(scenes[0].staticFrames, 2);
+  EXPECT_EQ(scenes[0].modes, "hapt/radix/*");
+  EXPECT_EQ(scenes[1].series, "/data/bench/one.vtu");
+  EXPECT_EQ(scenes[1].view.mesh.array, "field_*");
+  EXPECT_EQ(scenes[1].prefetch, (std::vector<std::size_t>{2}));
+  EXPECT_EQ(scenes[1].staticFrames, 3);
+  EXPECT_FALSE(scenes[2].isPlayback());
+
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "series": "s.pvd"}])"),
+            "scenes.json: scene 'a': key 'series': give either mesh (a static scene) or series "
+            "(playback), not both");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "series": "s.pvd", "time_step": 2}])"),
+            "scenes.json: scene 'a': key 'time_step': a series plays all its steps; time_step is for a mesh");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "prefetch": 2}])"),
+            "scenes.json: scene 'a': key 'prefetch': only for a playback scene (one with series)");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "series": "s.pvd", "prefetch": [1, -1]}])"),
+            "scenes.json: scene 'a': key 'prefetch': expected a whole number in 0..1000");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "series": "s.pvd", "prefetch": []}])"),
+            "scenes.json: scene 'a': key 'prefetch': expected at least one depth");
+  EXPECT_EQ(errorOf(R"([{"name": "a"}])"), "scenes.json: scene 'a': key 'mesh': missing");
+  EXPECT_EQ(errorOf(R"({"defaults": {"series": "s.pvd"}, "scenes": []})"),
+            "scenes.json: defaults: key 'series': belongs to each scene");
+
+  // A missing series (its file, or a pattern's folder) makes the scene "missing".
+  BenchScene s = scenes[0];
+  EXPECT_EQ(missingFiles(s), std::vector<std::string>{"/data/shared/o2/run.pvd"});
+  s.series = "/no/such/folder/run_%04d.vtu";
+  EXPECT_EQ(missingFiles(s), std::vector<std::string>{"/no/such/folder"});
+  s.series = std::string(PTVR_SOURCE_DIR) + "/meshes/run_%04d.vtu";
+  EXPECT_TRUE(missingFiles(s).empty());
 }
