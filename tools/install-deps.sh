@@ -12,6 +12,8 @@ packages=(
   libglfw3-dev libglm-dev
   # mesh files (VTK 9: XML/legacy/AVS UCD/PLOT3D/Exodus readers, triangulation)
   libvtk9-dev
+  # time series: a .vtu step's scalar block is inflated directly when only it changed
+  zlib1g-dev
   # transfer-function presets and bench scenes (JSON), command-line parsing
   nlohmann-json3-dev libcli11-dev
   # images (PNG, EXR)

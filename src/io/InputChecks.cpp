@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "io/MeshInfo.h"
 #include "io/NumberFormat.h"
 
 namespace ptvr::io {
@@ -25,33 +26,6 @@ bool repeats(const Tet& t) {
 
 std::string plural(std::size_t n, const char* one, const char* many) {
   return withCommas(n) + " " + (n == 1 ? one : many);
-}
-
-// Groups of vertices at the same position (float offsets: the same test findSeams()
-// uses, so `info` and --sanitize agree). rep[v] = smallest vertex of v's group.
-std::vector<std::uint32_t> coincidentGroups(const TetMesh& mesh, const std::vector<char>& skip) {
-  const std::size_t n = mesh.vertexCount();
-  std::vector<std::uint32_t> order;
-  order.reserve(n);
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (!skip[v]) order.push_back(v);
-  auto key = [&](std::uint32_t v) {
-    const auto& p = mesh.positions[v];
-    return std::array<float, 3>{p.x, p.y, p.z};
-  };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto ka = key(a), kb = key(b);
-    return ka != kb ? ka < kb : a < b;
-  });
-  std::vector<std::uint32_t> rep(n);
-  std::iota(rep.begin(), rep.end(), 0u);
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && key(order[j]) == key(order[i])) ++j;
-    for (std::size_t k = i; k < j; ++k) rep[order[k]] = order[i];
-    i = j;
-  }
-  return rep;
 }
 
 struct NonManifold {
@@ -177,8 +151,7 @@ void checkOnly(TetMesh& mesh, const std::string& where) {
                                " the same vertices as an earlier cell (first: cell " +
                                std::to_string(pair.first) + " = cell " + std::to_string(pair.second) +
                                "); drawn twice; --sanitize drops them");
-  std::vector<char> none(mesh.vertexCount(), 0);
-  const auto rep = coincidentGroups(mesh, none);
+  const auto rep = coincidentVertexGroups(mesh);
   std::size_t dup = 0;
   std::uint32_t firstDup = 0;
   for (std::uint32_t v = 0; v < rep.size(); ++v)
@@ -219,7 +192,7 @@ void sanitize(TetMesh& mesh, const std::string& where) {
       }
   }
   // 2. Merge coincident vertices with equal values.
-  const auto groups = coincidentGroups(mesh, bad);
+  const auto groups = coincidentVertexGroups(mesh, bad);
   std::vector<std::uint32_t> target(nv);
   std::iota(target.begin(), target.end(), 0u);
   std::size_t merged = 0, keptApart = 0;

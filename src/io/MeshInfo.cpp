@@ -1,6 +1,7 @@
 #include "io/MeshInfo.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <numeric>
 #include <sstream>
@@ -51,30 +52,37 @@ std::optional<std::string> note(const TetMesh& mesh, const std::string& key) {
 
 }  // namespace
 
-SeamInfo findSeams(const TetMesh& mesh) {
-  SeamInfo info;
+std::vector<std::uint32_t> coincidentVertexGroups(const TetMesh& mesh, std::span<const char> skip) {
   const std::size_t n = mesh.vertexCount();
-  // Sort vertex ids by position; runs of equal positions are coincident vertices, all
-  // mapped to the smallest id of their run. Offsets share one origin, so comparing the
-  // float offsets is comparing world positions.
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (skip.empty() || !skip[v]) order.push_back(v);
   auto key = [&](std::uint32_t v) {
     const auto& p = mesh.positions[v];
     return std::array<float, 3>{p.x, p.y, p.z};
   };
+  // Sort by position; runs of equal positions are coincident, mapped to their first id.
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     const auto ka = key(a), kb = key(b);
     return ka != kb ? ka < kb : a < b;
   });
   std::vector<std::uint32_t> rep(n);
-  for (std::size_t i = 0; i < n;) {
+  std::iota(rep.begin(), rep.end(), 0u);
+  for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;
-    while (j < n && key(order[j]) == key(order[i])) ++j;
+    while (j < order.size() && key(order[j]) == key(order[i])) ++j;
     for (std::size_t k = i; k < j; ++k) rep[order[k]] = order[i];
-    info.duplicateVertices += j - i - 1;
     i = j;
   }
+  return rep;
+}
+
+SeamInfo findSeams(const TetMesh& mesh) {
+  SeamInfo info;
+  const std::size_t n = mesh.vertexCount();
+  const std::vector<std::uint32_t> rep = coincidentVertexGroups(mesh);
+  for (std::size_t v = 0; v < n; ++v) info.duplicateVertices += rep[v] != v ? 1 : 0;
   if (info.duplicateVertices == 0) return info;
 
   // Boundary faces whose three vertices all have a coincident twin lie on a seam: the

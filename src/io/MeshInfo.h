@@ -1,6 +1,9 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/TetMesh.h"
 
@@ -14,6 +17,11 @@ struct SeamInfo {
   std::size_t seamBoundaryFaces = 0;   // boundary faces whose 3 vertices all have a twin
 };
 SeamInfo findSeams(const TetMesh& mesh);
+
+// Coincident vertices: rep[v] is the smallest vertex at v's position (the float offsets,
+// which share one origin, compared exactly); vertices with skip[v] set are left alone
+// (rep[v] = v). `skip` is empty or has one entry per vertex. O(V log V).
+std::vector<std::uint32_t> coincidentVertexGroups(const TetMesh& mesh, std::span<const char> skip = {});
 
 // The text `ptvr info` prints: path, format, counts, arrays with ranges (constant ones
 // flagged), time steps, bounds, boundary faces, convexity, orientation, degenerate and
