@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/Scratch.h"
+
 namespace ptvr::test {
 
 // Path of a file in the team's shared mesh folder, or "" when it is absent.
@@ -17,21 +19,8 @@ inline std::string sharedMesh(const std::string& relative) {
   return std::filesystem::exists(p) ? p.string() : std::string();
 }
 
-// A fresh folder for this test's files under PTVR_TEST_OUTPUT.
-inline std::filesystem::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(PTVR_TEST_OUTPUT) / "io" /
-                   (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::string writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path.string();
-}
+// A fresh folder for this test's files under PTVR_TEST_OUTPUT/io.
+inline std::filesystem::path scratchDir() { return scratchDirFor("io"); }
 
 // Runs f and returns the seconds it took.
 template <class F>

@@ -15,22 +15,15 @@
 #include "render/Scene.h"
 #include "sort/testing/SyntheticMeshes.h"
 
+#include "../common/Scratch.h"
+
 namespace ptvr::test {
 
 // A fresh folder for this test's files under PTVR_TEST_OUTPUT/play.
-inline std::filesystem::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(PTVR_TEST_OUTPUT) / "play" /
-                   (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+inline std::filesystem::path scratchDir() { return scratchDirFor("play"); }
 
 inline std::string writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path.string();
+  return writeFile(path, text);
 }
 
 // Step k of the test series: an n³ Kuhn grid (or, `cut`, the same grid without its cubes

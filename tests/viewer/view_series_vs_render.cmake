@@ -38,14 +38,9 @@ screenshot ${dir}/view_step3.png
 quit
 ")
 
-set(launcher "")
-if("$ENV{DISPLAY}" STREQUAL "" AND "$ENV{WAYLAND_DISPLAY}" STREQUAL "")
-  find_program(XVFB_RUN xvfb-run)
-  if(NOT XVFB_RUN)
-    message("SKIPPED: no DISPLAY and no xvfb-run (Debian package xvfb): cannot open a window")
-    return()
-  endif()
-  set(launcher "${XVFB_RUN}" -a -s "-screen 0 1024x768x24")
+include("${CMAKE_CURRENT_LIST_DIR}/window_launcher.cmake")
+if(NOT DEFINED launcher)
+  return()
 endif()
 set(common --tf default --scalar-range 0,1 --background 0.1,0.1,0.15)
 execute_process(COMMAND ${launcher} "${PTVR}" view "${dir}/steps/run.pvd" --size 320,240 ${common}
