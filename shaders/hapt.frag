@@ -47,8 +47,31 @@ uniform float uFar;
 uniform vec4 uIsoMaterial;  // ambient, diffuse, specular, shininess
 uniform vec4 uIsoLight;     // eye-space position, w = 1; w = 0: headlight
 flat in vec3 gGradient[4];
+flat in vec4 gFaceValue;
+flat in uint gConstantFaces;
 vec3 exactFront, exactBack;  // the exact segment's ends (eye space)
+
+// The scalar at p, an end of the exact segment on face f (−1: on no face): the face's
+// own value where its three vertices share one, so that the two cells on either side of
+// a face lying in an iso-surface both see the iso-value itself there and the half-open
+// crossing rule gives the hit to exactly one of them (gScalar's plane equation is ± 1
+// ulp off, differently in each cell); elsewhere the plane equation (a surface meets a
+// non-constant face only along a line, which no pixel ray hits but by chance).
+float haptEndScalar(int f, vec3 p) {
+  float s = dot(gScalar.xyz, p) + gScalar.w;
+  if (f < 0 || (gConstantFaces & (1u << uint(f))) == 0u) return s;
+  return f == 0 ? gFaceValue.x : f == 1 ? gFaceValue.y : f == 2 ? gFaceValue.z : gFaceValue.w;
+}
 #endif
+
+// Of the two cells sharing a face (hapt.geom: planes that are exact negatives), the one
+// that owns a ray lying in the face plane: the first non-zero component of its normal
+// is positive.
+bool haptOwnsPlane(vec3 n) {
+  return n.x > 0.0 || (n.x == 0.0 && (n.y > 0.0 || (n.y == 0.0 && n.z > 0.0)));
+}
+
+const float HAPT_PARALLEL = 1e-6;
 
 vec3 haptExactSegment() {
   vec2 xy = gl_FragCoord.xy * uRayScale + uRayOffset;
@@ -57,21 +80,36 @@ vec3 haptExactSegment() {
   vec3 o = uPerspective ? vec3(0.0) : vec3(xy, 0.0);
   vec3 d = uPerspective ? vec3(xy, -1.0) : vec3(0.0, 0.0, -1.0);
   float t0 = uNear, t1 = uFar;
+  float dl = length(d);
+#if HAPT_ISO_COUNT > 0
+  int faceIn = -1, faceOut = -1;  // the faces the segment enters and leaves by
+#endif
   for (int f = 0; f < 4; ++f) {
     float num = dot(gPlane[f].xyz, o) + gPlane[f].w;
     float den = dot(gPlane[f].xyz, d);
-    if (den > 0.0) t0 = max(t0, -num / den);
-    else if (den < 0.0) t1 = min(t1, -num / den);
-    else if (num < 0.0) t1 = -1.0;
+    // a ray within 1e-6 rad of the plane counts as parallel to it (the sign of num
+    // decides), so that a ray almost along an edge is not cut by its rounded crossings
+    den = abs(den) > HAPT_PARALLEL * dl ? den : 0.0;
+    float t = -num / den;
+#if HAPT_ISO_COUNT > 0
+    if (den > 0.0 && t > t0) faceIn = f;
+    if (den < 0.0 && t < t1) faceOut = f;
+#endif
+    if (den > 0.0) t0 = max(t0, t);
+    else if (den < 0.0) t1 = min(t1, t);
+    // parallel: inside or out, and a ray in the plane belongs to one of its two cells
+    else if (num < 0.0 || (num == 0.0 && !haptOwnsPlane(gPlane[f].xyz))) t1 = -1.0;
   }
   if (!(t1 > t0)) return vec3(0.0);
   vec3 a = o + t0 * d, b = o + t1 * d;
 #if HAPT_ISO_COUNT > 0
   exactFront = a;
   exactBack = b;
-#endif
+  return vec3(haptEndScalar(faceIn, a), haptEndScalar(faceOut, b), (t1 - t0) * dl);
+#else
   return vec3(dot(gScalar.xyz, a) + gScalar.w, dot(gScalar.xyz, b) + gScalar.w,
-              (t1 - t0) * length(d));
+              (t1 - t0) * dl);
+#endif
 }
 
 #ifdef HAPT_EXACT

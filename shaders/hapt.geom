@@ -15,6 +15,17 @@
 // that cross the near plane are not clipped away; cells with a vertex behind the eye
 // emit the screen rectangle of their near-clipped part instead. In hapt mode, cells that
 // cross the near plane take that same exact path (gExact = 1): never dropped.
+// Exact mode is watertight on knife-edge views (axis-aligned grids; tests/stability):
+//  - the cell's vertices are taken in ascending global index and each face plane is
+//    built from its three vertices in that order, then negated as a whole to face
+//    inwards, so two cells sharing a face get planes that are exact negatives: a ray
+//    leaves one exactly where it enters the other (hapt.frag breaks the tie of a ray
+//    lying in the plane so that exactly one of the two owns it);
+//  - the silhouette is grown outward by HAPT_SILHOUETTE_GROW pixels, so a pixel centre on
+//    an edge shared by two silhouettes (a T-junction, or an edge-on face whose ray the
+//    rasteriser gives to the cell that does not own it) reaches both cells; the
+//    fragment's ray clip decides coverage exactly, so the margin costs only a few
+//    discarded fragments along the silhouettes.
 //
 // Iso-surfaces (HAPT_ISO_COUNT > 0, hapt_iso.glsl): cells whose scalar range holds an
 // iso-value are drawn even when transparent, and the vertex gradients (eye space) go to
@@ -45,8 +56,14 @@ uniform mat4 uProjection;
 uniform bool uPerspective;
 uniform float uNear;  // eye-space depth of the near plane
 uniform float uFar;
+uniform vec2 uRayScale;  // eye-space ray xy per pixel (hapt.frag)
 
 flat in uint vTet[];
+
+// Outward margin of the exact mode's silhouettes, in pixels: well above the rasteriser's
+// vertex snapping (1/256 px on llvmpipe) and the ray's rounding, small enough that the
+// extra fragments are few.
+const float HAPT_SILHOUETTE_GROW = 1.0 / 32.0;
 
 // The exact path's flat outputs (also used by "--interp hapt" for cells that cross the
 // near plane, whose fan would be clipped by GL).
@@ -58,12 +75,16 @@ noperspective out vec3 gSegment;  // front scalar, back scalar, thickness
 #endif
 #if HAPT_ISO_COUNT > 0
 flat out vec3 gGradient[4];  // vertex gradient / plane_f(vertex f), eye space (exact path)
+flat out vec4 gFaceValue;      // the value of face f where its 3 vertices share it
+flat out uint gConstantFaces;  // bit f: face f's 3 vertex values are equal (exact path)
 #ifndef HAPT_EXACT
 noperspective out vec3 gGradientFront, gGradientBack;  // eye space, HAPT fan
 noperspective out vec2 gDepth;  // eye-space z of the segment's front and back, HAPT fan
 #endif
 vec3 cellGradient[4];  // the vertex gradients in eye space
 vec3 exactGradient[4];
+vec4 exactFaceValue;
+uint exactConstantFaces;
 #endif
 // This cell's flat outputs; written before every EmitVertex (outputs are undefined after it).
 vec4 cellPlane[4];
@@ -74,6 +95,8 @@ void writeCellOutputs() {
   gScalar = cellScalar;
 #if HAPT_ISO_COUNT > 0
   for (int f = 0; f < 4; ++f) gGradient[f] = exactGradient[f];
+  gFaceValue = exactFaceValue;
+  gConstantFaces = exactConstantFaces;
 #endif
 }
 
@@ -118,14 +141,20 @@ void emitOnRay(vec3 eye) {
   EmitVertex();
 }
 
+// The vertices of face f (opposite vertex f), in ascending order.
+const ivec3 HAPT_FACE[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 2, 3), ivec3(0, 1, 3), ivec3(0, 1, 2));
+
 // Face planes, oriented towards the opposite vertex, and the scalar as a linear function
-// of eye-space position; false for a flat cell (no volume to integrate).
+// of eye-space position; false for a flat cell (no volume to integrate). Each plane comes
+// from its vertices in ascending order and is negated as a whole: in exact mode the
+// vertices are in ascending global index (fetchCell), so the neighbour across the face
+// gets the exact negative.
 bool setExactCell(vec3 eye[4], float s[4]) {
   for (int f = 0; f < 4; ++f) {
-    vec3 a = eye[(f + 1) % 4], b = eye[(f + 2) % 4], c = eye[(f + 3) % 4];
+    vec3 a = eye[HAPT_FACE[f].x], b = eye[HAPT_FACE[f].y], c = eye[HAPT_FACE[f].z];
     vec3 n = cross(b - a, c - a);
-    if (dot(n, eye[f] - a) < 0.0) n = -n;
-    cellPlane[f] = vec4(n, -dot(n, a));
+    vec4 plane = vec4(n, -dot(n, a)) * inversesqrt(dot(n, n));  // unit normal
+    cellPlane[f] = dot(plane.xyz, eye[f]) + plane.w < 0.0 ? -plane : plane;
   }
   // Scalar gradient: solve (x_k − x_0)·g = s_k − s_0.
   mat3 e = mat3(eye[1] - eye[0], eye[2] - eye[0], eye[3] - eye[0]);
@@ -138,6 +167,14 @@ bool setExactCell(vec3 eye[4], float s[4]) {
   // plane_f(p) / plane_f(vertex f) is p's barycentric weight of vertex f (> 0: not flat)
   for (int f = 0; f < 4; ++f)
     exactGradient[f] = cellGradient[f] / (dot(cellPlane[f].xyz, eye[f]) + cellPlane[f].w);
+  // A face whose three vertices have one value carries it exactly (hapt.frag: the plane
+  // equation would give it ± 1 ulp, differently in the two cells sharing the face).
+  exactConstantFaces = 0u;
+  for (int f = 0; f < 4; ++f) {
+    ivec3 v = HAPT_FACE[f];
+    exactFaceValue[f] = s[v.x];
+    if (s[v.x] == s[v.y] && s[v.y] == s[v.z]) exactConstantFaces |= 1u << f;
+  }
 #endif
   return true;
 }
@@ -171,6 +208,12 @@ void emitNearClipped(vec3 eye[4]) {
 
 void fetchCell(out vec3 eye[4], out float s[4]) {
   uvec4 t = tets[vTet[0]];
+#ifdef HAPT_EXACT
+  // ascending global index (setExactCell): a sorting network of five compare-exchanges
+  uvec2 p = uvec2(min(t.x, t.y), max(t.x, t.y)), q = uvec2(min(t.z, t.w), max(t.z, t.w));
+  t = uvec4(min(p.x, q.x), max(p.x, q.x), min(p.y, q.y), max(p.y, q.y));  // t.x, t.w final
+  t.yz = uvec2(min(t.y, t.z), max(t.y, t.z));
+#endif
   for (int k = 0; k < 4; ++k) {
     eye[k] = (uModelView * vec4(positions[t[k]].xyz, 1.0)).xyz;
     s[k] = scalars[t[k]];
@@ -181,7 +224,49 @@ void fetchCell(out vec3 eye[4], out float s[4]) {
     cellGradient[k] = mat3(uModelView) * gradients[t[k]].xyz;
     exactGradient[k] = vec3(0.0);
   }
+  exactFaceValue = vec4(0.0);
+  exactConstantFaces = 0u;
 #endif
+}
+
+// Outward normal of the silhouette edge a → b (pixel space; `side` the polygon's
+// orientation), 0 for an edge of no length.
+vec2 haptEdgeNormal(vec2 a, vec2 b, float side) {
+  vec2 e = b - a;
+  float l = length(e);
+  return l > 0.0 ? (side / l) * vec2(e.y, -e.x) : vec2(0.0);
+}
+
+// Moves a corner so that both its edges (outward normals m, n) move out by 1: the miter
+// (m + n)/(1 + m·n), its length capped near 3 at sharp corners. An edge of no length
+// (normal 0) leaves the corner on the other edge's normal.
+vec2 haptMiter(vec2 m, vec2 n) { return (m + n) / max(1.0 + dot(m, n), 0.25); }
+
+// Emits the convex silhouette q[0..3] (ray space: eye xy / depth, or eye xy when
+// parallel; a triangle when !quad, q[3] = q[2]) grown outward by HAPT_SILHOUETTE_GROW
+// pixels.
+void emitGrownSilhouette(vec2 q[4], bool quad) {
+  vec2 pixel = abs(uRayScale);
+  vec2 p[4];
+  for (int i = 0; i < 4; ++i) p[i] = q[i] / pixel;
+  float area = (p[0].x - p[2].x) * (p[1].y - p[3].y) - (p[1].x - p[3].x) * (p[0].y - p[2].y);
+  if (!quad) area = haptOrient(p[0], p[1], p[2]);
+  float side = area < 0.0 ? -1.0 : 1.0;
+  vec2 n01 = haptEdgeNormal(p[0], p[1], side), n12 = haptEdgeNormal(p[1], p[2], side);
+  vec2 n23 = haptEdgeNormal(p[2], p[3], side), n30 = haptEdgeNormal(p[3], p[0], side);
+  if (!quad) n23 = n30 = haptEdgeNormal(p[2], p[0], side);
+  float grow = HAPT_SILHOUETTE_GROW;
+  q[0] += grow * pixel * haptMiter(n30, n01);
+  q[1] += grow * pixel * haptMiter(n01, n12);
+  q[2] += grow * pixel * haptMiter(n12, n23);
+  emitOnRay(vec3(q[0], -1.0));
+  emitOnRay(vec3(q[1], -1.0));
+  if (quad) {  // convex quad q0 q1 q2 q3 as the strip q0 q1 q3 q2
+    q[3] += grow * pixel * haptMiter(n23, n30);
+    emitOnRay(vec3(q[3], -1.0));
+  }
+  emitOnRay(vec3(q[2], -1.0));
+  EndPrimitive();
 }
 
 #ifdef HAPT_EXACT
@@ -199,30 +284,23 @@ void main() {
   }
   HaptProjection r = haptClassify(eye, s, uPerspective);
   if (r.kind == 0) return;
-  // The silhouette: the fan's outer corners in order (3 or 4 of them), as a strip.
+  // The silhouette: the fan's outer corners in order (3 or 4 of them), in ray space.
   int corners = r.kind == 4 ? 4 : 3;
-  int c[4];
+  int c[4] = int[4](0, 0, 0, 0);
   if (r.kind == 1) {  // X coincides with the corner it replaces
-    c[0] = r.tri[0].x; c[1] = r.tri[0].y; c[2] = -1;
+    c[0] = r.tri[0].x; c[1] = r.tri[0].y;
   } else {
     for (int i = 0; i < corners; ++i) c[i] = r.tri[i].x;
   }
   if (r.kind == 2) c[2] = r.tri[1].y;  // corners minus[1], zero, minus[0]
+  vec2 q[4];
   if (r.kind == 1) {
-    emitOnRay(vec3(r.thick, -1.0));
-    emitOnRay(eye[c[0]]);
-    emitOnRay(eye[c[1]]);
-  } else if (corners == 3) {
-    emitOnRay(eye[c[0]]);
-    emitOnRay(eye[c[1]]);
-    emitOnRay(eye[c[2]]);
-  } else {  // convex quad c0 c1 c2 c3 as the strip c0 c1 c3 c2
-    emitOnRay(eye[c[0]]);
-    emitOnRay(eye[c[1]]);
-    emitOnRay(eye[c[3]]);
-    emitOnRay(eye[c[2]]);
+    q[0] = r.thick; q[1] = r.p[c[0]]; q[2] = r.p[c[1]];
+  } else {
+    for (int i = 0; i < 3; ++i) q[i] = r.p[c[i]];
   }
-  EndPrimitive();
+  q[3] = corners == 4 ? r.p[c[3]] : q[2];
+  emitGrownSilhouette(q, corners == 4);
 }
 
 #else

@@ -326,8 +326,6 @@ TEST_P(RenderStabilityGLTest, NoPoppingBetweenNearbyViews) {
   const TransferFunction tf({{0, {1, 0, 0}, 0.5}, {1, {0, 0, 1}, 4}});
   for (const View& v : {View{0, 0, true}, View{0, 0, false}, View{45, 35.26438968, true}, View{90, 0, true}}) {
     for (HaptInterpolation interp : {HaptInterpolation::Exact, HaptInterpolation::Hapt}) {
-      // Exact mode breaks on two of these views: DISABLED_ExactModeOnAxisViews below
-      if (interp == HaptInterpolation::Exact && (v.azimuth == 90 || !v.parallel)) continue;
       const ImageRGBA a = hapt(makeScene(grid, v, tf, 64), interp);
       View w = v;
       w.azimuth += 1e-6;
@@ -349,15 +347,17 @@ TEST_P(RenderStabilityGLTest, NoPoppingBetweenNearbyViews) {
   }
 }
 
-// The default exact mode on a Kuhn grid seen exactly along an axis. Fails (measured,
-// 64², egl/llvmpipe): perspective along +z, two views 1e-6° apart differ by 0.108 (alpha,
-// one view is 1.1e-1 off the reference, the other 2.2e-4); parallel along +x, both views
-// are 0.895 off the reference at a few pixels (mean 2.6e-4). Causes, in shaders not owned
-// here (see the issue-7 report): hapt.frag haptExactSegment rejects the whole segment when
-// the ray is parallel to a face plane and the rounded num < 0, and hapt.geom setExactCell
-// builds each face plane from the cell's own vertex order, so two cells sharing a face
-// get planes that differ in rounding and a ray along the face can fall between them.
-TEST_P(RenderStabilityGLTest, DISABLED_ExactModeOnAxisViews) {
+// The default exact mode on a Kuhn grid seen exactly along an axis (issue-7 report: it
+// failed, measured 64², egl/llvmpipe: perspective along +z, two views 1e-6° apart differed
+// by 0.108; parallel along +x, pixels on the image diagonal were 0.895 off the
+// reference). Fixed in the shaders: planes shared exactly by neighbours and a tie-break
+// for rays in a face plane (hapt.geom setExactCell, hapt.frag haptOwnsPlane), rays within
+// 1e-6 rad of a plane taken as parallel to it (hapt.frag), silhouettes grown by 1/32
+// pixel (hapt.geom). Measured since: popping max 2.4e-7 (both views); vs the reference
+// max 2.2e-4 mean 1.3e-6 (perspective: the reference's own 1e-4-level quadrature),
+// max 3.0e-7 (parallel). The bounds below are NoPoppingBetweenNearbyViews's and the
+// exact mode's usual 3e-3 / 2e-4 against the reference.
+TEST_P(RenderStabilityGLTest, ExactModeOnAxisViews) {
   const TetMesh grid = ptvr::testing::kuhnGrid(4, 4, 4, 0.25);
   const TransferFunction tf({{0, {1, 0, 0}, 0.5}, {1, {0, 0, 1}, 4}});
   for (const View& v : {View{0, 0, false}, View{90, 0, true}}) {
@@ -366,7 +366,11 @@ TEST_P(RenderStabilityGLTest, DISABLED_ExactModeOnAxisViews) {
     w.elevation += 1e-6;
     const ImageRGBA a = hapt(makeScene(grid, v, tf, 64), HaptInterpolation::Exact);
     const ImageRGBA b = hapt(makeScene(grid, w, tf, 64), HaptInterpolation::Exact);
-    const ImageRGBA ra = reference(makeScene(grid, v, tf, 64));
+    const ImageRGBA ra = reference(makeScene(grid, v, tf, 64)), rb = reference(makeScene(grid, w, tf, 64));
+    std::printf("RENDER exact axis view az %.0f %s | two views 1e-6 deg apart: max %.2e mean %.2e | vs "
+                "reference: view 1 max %.2e mean %.2e, view 2 max %.2e mean %.2e\n",
+                v.azimuth, v.parallel ? "ortho" : "persp", compareImages(a, b).maxAbs, meanAbs(a, b),
+                compareImages(a, ra).maxAbs, meanAbs(a, ra), compareImages(b, rb).maxAbs, meanAbs(b, rb));
     const std::string name = std::string("exact-axis-az") + std::to_string(int(v.azimuth)) + (v.parallel ? "-ortho" : "-persp");
     EXPECT_TRUE(imagesAgree(name + "-popping", b, a, 1e-3, 1e-5));
     EXPECT_TRUE(imagesAgree(name + "-vs-reference", a, ra, 3e-3, 2e-4));
@@ -478,10 +482,9 @@ TEST_P(RenderStabilityGLTest, TranslatedAndScaledMeshGivesSameImage) {
         std::printf("RENDER coords %-24s %-9s %s | vs reference at the same coordinates max %.2e mean %.2e\n",
                     c.name, interpName(interp), parallel ? "ortho" : "persp", dref.maxAbs, meanAbs(b, r1));
         // HAPT mode under perspective: its perspective bounds. Parallel view at 1e7 with a
-        // 1e-6 mesh: the reference forms each pixel's ray origin in world coordinates
-        // (position + offset, rounded at 1e7 to 1.9e-9 = 1.9e-3 of the mesh), HAPT in eye
-        // space, so they differ by the camera-limited bounds (measured 1.1e-2 max, 2.4e-4
-        // mean); DISABLED_ReferenceParallelRaysAtLargeOffsets holds the strict bound.
+        // 1e-6 mesh: the camera itself cannot be placed closer than double's spacing at 1e7
+        // (1.9e-9 = 1.9e-3 of the mesh), hence the camera-limited bounds;
+        // ReferenceParallelRaysAtLargeOffsets holds the strict bound for a camera that is.
         const bool loose = interp == HaptInterpolation::Hapt && !parallel;
         const bool rayLimited = c.cameraLimited && parallel;
         EXPECT_TRUE(imagesAgree(std::string("coords-") + c.name + "-" + interpName(interp) + "-vs-reference" +
@@ -493,14 +496,11 @@ TEST_P(RenderStabilityGLTest, TranslatedAndScaledMeshGivesSameImage) {
   }
 }
 
-// Fails (measured 1.1e-2 max, 2.4e-4 mean at 64², pixel (39, 57) alpha): the reference's
-// parallel rays for a 1e-6 mesh at 1e7. ReferenceRenderer takes Camera::pixelRay in world
-// coordinates, whose origin (position + pixel offset in the view plane) is rounded to
-// double's spacing at 1e7 (1.9e-9, i.e. 1.9e-3 of this mesh, 7 % of a pixel) before
-// TetRayCaster::trace subtracts the mesh origin. Fix (src/reference, see the issue-7
-// report): form the rays from a camera translated by −mesh.origin (position and focal
-// point), and let trace() take mesh-local rays.
-TEST_P(RenderStabilityGLTest, DISABLED_ReferenceParallelRaysAtLargeOffsets) {
+// The reference's parallel rays for a 1e-6 mesh at 1e7: it used to form each ray's origin
+// in world coordinates (position + pixel offset, rounded to 1.9e-9 = 1.9e-3 of this mesh
+// at 1e7) and was 1.1e-2 off HAPT; it now shifts the camera by −mesh.origin first and
+// traces mesh-local rays (ReferenceRenderer, TetRayCaster::traceLocal).
+TEST_P(RenderStabilityGLTest, ReferenceParallelRaysAtLargeOffsets) {
   const TetMesh base = ptvr::testing::kuhnGrid(3, 3, 3, 1.0 / 3);
   TetMesh mesh = base;
   std::vector<V> world;
