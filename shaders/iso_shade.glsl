@@ -19,9 +19,11 @@ vec4 isoShade(vec3 color, float opacity, vec4 material, vec3 gradient, vec3 toEy
   float g = length(gradient);
   vec3 n = g > 0.0 ? gradient / g : e;
   if (dot(n, e) < 0.0) n = -n;
-  vec3 h = normalize(l + e);
+  // A light exactly opposite the eye makes l + e vanish: no highlight then (not NaN).
+  vec3 lh = l + e;
+  float lhLength = length(lh);
   float diffuse = max(dot(n, l), 0.0);
-  float nh = max(dot(n, h), 0.0);
+  float nh = lhLength > 0.0 ? max(dot(n, lh / lhLength), 0.0) : 0.0;
   // pow(0, y) is undefined in GLSL: guard it as the C++ does
   float specular = nh > 0.0 ? pow(nh, material.w) : 0.0;
   vec3 rgb = color * (material.x + material.y * diffuse) + vec3(material.z * specular);
