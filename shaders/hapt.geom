@@ -100,30 +100,6 @@ void writeCellOutputs() {
 #endif
 }
 
-// False when τ is 0 over the cell's whole scalar range [lo, hi]: then the emission is 0
-// too, the cell contributes nothing and is not drawn (transparent parts of the mesh cost
-// no triangles). τ is piecewise linear, so its maximum over [lo, hi] is at lo, at hi or
-// at a node inside.
-// With iso-surfaces, a cell whose range holds an iso-value is visible too; without the
-// volume (HAPT_NO_VOLUME) only those are.
-bool cellIsVisible(float s[4]) {
-  float lo = min(min(s[0], s[1]), min(s[2], s[3]));
-  float hi = max(max(s[0], s[1]), max(s[2], s[3]));
-#ifdef HAPT_NO_VOLUME
-  bool visible = false;
-#else
-  float tauMax = max(haptPieceValue(haptCountBelow(lo, true) - 1, lo).a,
-                     haptPieceValue(haptCountBelow(hi, false) - 1, hi).a);
-  for (int i = 0; i < HAPT_NODE_COUNT; ++i)
-    if (uXTau[i].x > lo && uXTau[i].x < hi) tauMax = max(tauMax, uXTau[i].y);
-  bool visible = tauMax > 0.0;
-#endif
-#if HAPT_ISO_COUNT > 0
-  visible = visible || haptIsoInRange(lo, hi);
-#endif
-  return visible;
-}
-
 // A point on the eye ray through `eye`, at depth D between the near and far planes.
 void emitOnRay(vec3 eye) {
   float depth = 0.5 * (uNear + uFar);
@@ -274,7 +250,6 @@ void main() {
   vec3 eye[4];
   float s[4];
   fetchCell(eye, s);
-  if (!cellIsVisible(s)) return;
   bool behind = false;
   for (int k = 0; k < 4; ++k) behind = behind || (uPerspective && -eye[k].z < 0.5 * uNear);
   if (!setExactCell(eye, s)) return;
@@ -338,7 +313,6 @@ void main() {
   vec3 eye[4];
   float s[4];
   fetchCell(eye, s);
-  if (!cellIsVisible(s)) return;
   for (int f = 0; f < 4; ++f) cellPlane[f] = vec4(0.0);
   cellScalar = vec4(0.0);
   bool crossesNear = false;

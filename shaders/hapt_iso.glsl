@@ -59,10 +59,4 @@ int haptIsoCountBelow(float s) {
 #endif
 }
 
-// True when some surface value lies in [lo, hi] (closed: a cell is kept when it might be
-// hit; EmptySpaceCulling's cellHoldsIso makes the same test on the CPU).
-bool haptIsoInRange(float lo, float hi) {
-  int below = haptIsoCountBelow(lo);
-  return below < HAPT_ISO_COUNT && haptIsoValue(below) <= hi;
-}
 #endif

@@ -6,8 +6,9 @@
 // the visible list on the ranges and the transfer function's opacity curve only (not on
 // colour, unit distance or the view), so a view change costs nothing here.
 //
-// shaders/hapt.geom (cellIsVisible) makes the same test per cell on the GPU; culling on
-// the CPU only spares the sort, the upload and the geometry stage those cells.
+// The culled cells never reach the GPU: culling spares them the sort, the order upload,
+// the geometry stage, rasterisation and their fragments. With culling off (`--cull off`)
+// every cell is drawn, the transparent ones included (they add exactly nothing).
 //
 // Iso-surfaces: a cell whose range holds an iso-value may show a surface, so it is never
 // culled; the test is the closed interval lo ≤ v ≤ hi (conservative: the half-open
