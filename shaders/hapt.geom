@@ -71,6 +71,11 @@ flat out vec4 gPlane[4];  // inside: dot(plane.xyz, p) + plane.w ≥ 0 (eye spac
 flat out vec4 gScalar;    // s(p) = dot(gScalar.xyz, p) + gScalar.w
 #ifndef HAPT_EXACT
 flat out uint gExact;             // 1: the fragment clips its own ray (gPlane, gScalar)
+// Screen-linear, as HAPT interpolates. Measured against perspective-correct (`smooth`)
+// interpolation of the same fan: post.vtk seen from 1.5 radii with a 60° view angle,
+// 384², RMSE 9.2e-4 (noperspective) against 2.3e-3 (smooth) to the reference; Oxygen
+// Post at the default distance 7.8e-5 against 8.6e-5; the same time. Neither is exact
+// under perspective (thickness is not linear in either space); --interp exact is.
 noperspective out vec3 gSegment;  // front scalar, back scalar, thickness
 #endif
 #if HAPT_ISO_COUNT > 0
