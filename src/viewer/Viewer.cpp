@@ -638,7 +638,9 @@ private:
   }
   // Iso-surfaces: add, remove, drag the value; colour, opacity; the light; volume on/off.
   void drawIsoPanel() {
-    if (!ImGui::CollapsingHeader("iso-surfaces")) return;
+    // Open from the start when the command line gave iso-surfaces.
+    if (!ImGui::CollapsingHeader("iso-surfaces", config_.start.isoSurfaces.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+      return;
     bool changed = false;
     bool volume = scene_.volume;
     if (ImGui::Checkbox("volume", &volume)) {
