@@ -22,3 +22,6 @@
 #define PTVR_BINDING_TEX_PSI 1          // partial pre-integration Psi table, 2D
 #define PTVR_BINDING_TEX_IMAGE 2        // a previous pass's image (composite, display)
 #define PTVR_BINDING_TEX_PREINT 3       // classic pre-integration table, 3D RGBA32F
+#define PTVR_BINDING_TEX_POSITIONS 4    // HAPT_TEXTURE_BUFFERS: positions, RGBA32F buffer
+#define PTVR_BINDING_TEX_SCALARS 5      // HAPT_TEXTURE_BUFFERS: scalars, R32F buffer
+#define PTVR_BINDING_TEX_TETS 6         // HAPT_TEXTURE_BUFFERS: cells, RGBA32UI buffer

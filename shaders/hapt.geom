@@ -42,9 +42,23 @@
 layout(points) in;
 layout(triangle_strip, max_vertices = 12) out;
 
+#ifdef HAPT_TEXTURE_BUFFERS
+// Profiling variant (HaptConfig::textureBuffers): the same buffers read through texture
+// buffers, to compare the two fetch paths.
+layout(binding = PTVR_BINDING_TEX_POSITIONS) uniform samplerBuffer uPositionTexels;
+layout(binding = PTVR_BINDING_TEX_SCALARS) uniform samplerBuffer uScalarTexels;
+layout(binding = PTVR_BINDING_TEX_TETS) uniform usamplerBuffer uTetTexels;
+#define HAPT_TET(i) texelFetch(uTetTexels, int(i))
+#define HAPT_POSITION(i) texelFetch(uPositionTexels, int(i)).xyz
+#define HAPT_SCALAR(i) texelFetch(uScalarTexels, int(i)).x
+#else
 layout(std430, binding = PTVR_BINDING_SSBO_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = PTVR_BINDING_SSBO_SCALARS) readonly buffer Scalars { float scalars[]; };
 layout(std430, binding = PTVR_BINDING_SSBO_TETS) readonly buffer Tets { uvec4 tets[]; };
+#define HAPT_TET(i) tets[i]
+#define HAPT_POSITION(i) positions[i].xyz
+#define HAPT_SCALAR(i) scalars[i]
+#endif
 #if HAPT_ISO_COUNT > 0
 layout(std430, binding = PTVR_BINDING_SSBO_GRADIENTS) readonly buffer Gradients { vec4 gradients[]; };
 #endif
@@ -188,7 +202,7 @@ void emitNearClipped(vec3 eye[4]) {
 }
 
 void fetchCell(out vec3 eye[4], out float s[4]) {
-  uvec4 t = tets[vTet[0]];
+  uvec4 t = HAPT_TET(vTet[0]);
 #ifdef HAPT_EXACT
   // ascending global index (setExactCell): a sorting network of five compare-exchanges
   uvec2 p = uvec2(min(t.x, t.y), max(t.x, t.y)), q = uvec2(min(t.z, t.w), max(t.z, t.w));
@@ -196,8 +210,8 @@ void fetchCell(out vec3 eye[4], out float s[4]) {
   t.yz = uvec2(min(t.y, t.z), max(t.y, t.z));
 #endif
   for (int k = 0; k < 4; ++k) {
-    eye[k] = (uModelView * vec4(positions[t[k]].xyz, 1.0)).xyz;
-    s[k] = scalars[t[k]];
+    eye[k] = (uModelView * vec4(HAPT_POSITION(t[k]), 1.0)).xyz;
+    s[k] = HAPT_SCALAR(t[k]);
   }
 #if HAPT_ISO_COUNT > 0
   // The view is rigid, so a gradient turns with the rotation part only.

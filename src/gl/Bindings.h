@@ -20,7 +20,10 @@ namespace ptvr::binding {
   X(TEX_TRANSFER, texTransfer, 0)         \
   X(TEX_PSI, texPsi, 1)                   \
   X(TEX_IMAGE, texImage, 2)               \
-  X(TEX_PREINT, texPreint, 3)
+  X(TEX_PREINT, texPreint, 3)             \
+  X(TEX_POSITIONS, texPositions, 4)       \
+  X(TEX_SCALARS, texScalars, 5)           \
+  X(TEX_TETS, texTets, 6)
 
 #define PTVR_BINDING_CONSTANT(glslName, name, value) inline constexpr unsigned name = value;
 PTVR_BINDINGS(PTVR_BINDING_CONSTANT)

@@ -77,7 +77,8 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
          (linear ? " linear" : table ? " table" : preint ? " preint" : " ppi") +
          (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) : std::string()) +
          (v.volume ? "" : " no-volume") +
-         (config.constantFragment ? " constant-fragment" : "");
+         (config.constantFragment ? " constant-fragment" : "") +
+         (config.textureBuffers ? " texture-buffers" : "");
 }
 
 // The iso-surfaces as the shaders read them (shaders/hapt_iso.glsl): sorted by value, ties
@@ -109,6 +110,8 @@ struct HaptRenderer::Gpu {
   std::uint64_t revision = 0;
   GLBuffer order;  // the uploaded order; never created when the sorter's order is on the GPU
   GLTexture psiTable;  // created on first use by HaptIntegration::PsiTable
+  // HaptConfig::textureBuffers: views of positions, scalars[slot] and tets as texture buffers
+  GLTexture positionsTex, scalarsTex, tetsTex;
   // HaptIntegration::Preint: the table of `preintTf` over the array's range and the mesh's
   // longest edge (which bounds every segment), rebuilt when any of them changes.
   GLTexture preintTable;
@@ -171,6 +174,7 @@ struct HaptRenderer::Gpu {
       desc.defines.push_back("HAPT_PREINT_AXIS 2");  // LengthAxis::Log, the table's default
     }
     if (config.constantFragment) desc.defines.push_back("HAPT_CONSTANT_FRAGMENT");
+    if (config.textureBuffers) desc.defines.push_back("HAPT_TEXTURE_BUFFERS");
     desc.label = "hapt [" + key + "]";
     return programs.emplace(key, Program::build(desc)).first->second;
   }
@@ -500,6 +504,22 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     const glm::dvec4 lightEye = camera.viewMatrix() * glm::dvec4(light.position, 1.0);
     glProgramUniform4f(program.id(), program.uniform("uIsoLight"), float(lightEye.x),
                        float(lightEye.y), float(lightEye.z), light.headlight ? 0.f : 1.f);
+  }
+  if (config_.textureBuffers) {
+    const std::size_t texels = gpu.limits.maxTextureBufferSize;
+    if (texels > 0 && (mesh.vertexCount() > texels || mesh.cellCount() > texels))
+      throw Error("HaptRenderer: " + mesh.sourcePath + ": " + std::to_string(mesh.cellCount()) +
+                  " cells exceed GL_MAX_TEXTURE_BUFFER_SIZE = " + std::to_string(texels) + " texels");
+    auto texelView = [](GLTexture& tex, GLenum format, const GLBuffer& buffer) {
+      if (!tex) tex = GLTexture::create(GL_TEXTURE_BUFFER);
+      glTextureBuffer(tex.id(), format, buffer.id());
+    };
+    texelView(gpu.positionsTex, GL_RGBA32F, gpu.positions);
+    texelView(gpu.scalarsTex, GL_R32F, gpu.scalars[gpu.scalarSlot]);
+    texelView(gpu.tetsTex, GL_RGBA32UI, gpu.tets);
+    glBindTextureUnit(binding::texPositions, gpu.positionsTex.id());
+    glBindTextureUnit(binding::texScalars, gpu.scalarsTex.id());
+    glBindTextureUnit(binding::texTets, gpu.tetsTex.id());
   }
   if (config_.integration == HaptIntegration::PsiTable) {
     if (!gpu.psiTable) {

@@ -83,6 +83,10 @@ struct HaptConfig {
   // Profiling only: the fragment stage writes a constant, so a frame costs what the
   // vertex and geometry stages, rasterisation and blending cost (`ptvr_hapt_bench`).
   bool constantFragment = false;
+  // Profiling only: the geometry stage fetches positions, scalars and cells through
+  // texture buffers (texelFetch) instead of shader storage buffers (`ptvr_hapt_bench
+  // fetch=texbuffer`); the same buffers back both.
+  bool textureBuffers = false;
   // Empty-space and frustum culling on the CPU (params "cull" = "on" | "off").
   bool cull = true;
 };

@@ -2,10 +2,12 @@
 // every interpolation × integration mode, median of `frames` frames (after one warm-up,
 // which also prepares the sorter).
 //   ptvr_hapt_bench [n=55] [frames=3] [backend=egl] [sorter=radix] [modes=all|exact-ppi,...]
-//                   [size=512]
+//                   [size=512] [fetch=ssbo|texbuffer|both]
 // Modes: {exact,hapt}-{ppi,table,linear}, and {exact,hapt}-const (the fragment stage
 // writes a constant: what projection, rasterisation and blending cost); `all` runs the
 // six integrating modes. Several modes, comma-separated, run side by side in one process.
+// fetch: the geometry stage reads the mesh from shader storage buffers (the renderer's
+// path) or texture buffers (HaptConfig::textureBuffers); `both` runs each mode twice.
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -37,6 +39,14 @@ int main(int argc, char** argv) {
   const std::string sorter = argc > 4 ? argv[4] : "radix";
   const std::string only = argc > 5 ? argv[5] : "all";
   const int size = argc > 6 ? std::atoi(argv[6]) : 512;
+  const std::string fetch = argc > 7 ? argv[7] : "ssbo";
+  std::vector<bool> fetchModes;
+  if (fetch == "ssbo" || fetch == "both") fetchModes.push_back(false);
+  if (fetch == "texbuffer" || fetch == "both") fetchModes.push_back(true);
+  if (fetchModes.empty()) {
+    std::fprintf(stderr, "ptvr_hapt_bench: fetch '%s': valid: ssbo, texbuffer, both\n", fetch.c_str());
+    return 2;
+  }
   const TetMesh mesh = grid(n);
   Scene scene;
   scene.mesh = &mesh;
@@ -68,8 +78,10 @@ int main(int argc, char** argv) {
                                 : integ == HaptIntegration::Preint   ? "-preint"
                                                                      : "-linear");
       if (!selected(mode, constant)) continue;
+      for (const bool textureBuffers : fetchModes) {
       HaptRenderer r({.backend = backend, .sorter = sorter, .interpolation = interp,
-                      .integration = integ, .constantFragment = constant});
+                      .integration = integ, .constantFragment = constant,
+                      .textureBuffers = textureBuffers});
       FrameStats warm;
       r.render(scene, warm);
       std::map<std::string, std::vector<double>> phases;
@@ -89,10 +101,12 @@ int main(int argc, char** argv) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
       };
-      std::printf("  interp %-5s integrate %-6s total %.3f s (cpu %.3f s) |",
+      std::printf("  interp %-5s integrate %-6s fetch %-9s total %.3f s (cpu %.3f s) |",
                   interp == HaptInterpolation::Exact ? "exact" : "hapt",
-                  mode.c_str() + mode.find('-') + 1, median(totals), median(cpu));
+                  mode.c_str() + mode.find('-') + 1, textureBuffers ? "texbuffer" : "ssbo",
+                  median(totals), median(cpu));
       for (const auto& [name, v] : phases) std::printf(" %s %.3f", name.c_str(), median(v));
       std::printf("\n");
+      }
     }
 }

@@ -397,6 +397,32 @@ TEST_P(HaptRendererGLTest, CullingLeavesTheImageUnchanged) {
   }
 }
 
+// The profiling variant that fetches the mesh through texture buffers draws the same
+// image as the shader storage buffers, in both interpolation modes and after a new step.
+TEST_P(HaptRendererGLTest, TextureBufferFetchMatchesStorageBuffers) {
+  TetMesh mesh = cubeBlock(5, {3e6, 0, -1e6});
+  Scene scene = makeScene(mesh, false, 1.0, {1, 1, 1});
+  for (auto interp : {HaptInterpolation::Exact, HaptInterpolation::Hapt}) {
+    HaptRenderer ssbo({.backend = GetParam(), .interpolation = interp});
+    HaptRenderer texels({.backend = GetParam(), .interpolation = interp, .textureBuffers = true});
+    for (int step = 0; step < 2; ++step) {
+      if (step == 1) {  // a new time step: the scalar texture must follow the scalar buffer
+        for (auto& v : mesh.arrays[0].values) v = 1.0f - v;
+        ++mesh.arrays[0].revision;
+      }
+      FrameStats a, b;
+      const ImageRGBA want = ssbo.render(scene, a);
+      const ImageRGBA got = texels.render(scene, b);
+      double sum = 0;
+      for (float v : want.pixels) sum += double(v);
+      EXPECT_GT(sum, 1.0);
+      EXPECT_EQ(maxAbsDiff(want, got), 0.0) << (interp == HaptInterpolation::Exact ? "exact" : "hapt")
+                                            << " step " << step;
+      EXPECT_TRUE(hasNote(b, "texture-buffers"));
+    }
+  }
+}
+
 // The same view twice draws the uploaded order again; a new view, or an opacity curve
 // that changes the visible cells, sorts again; a colour-only change does not.
 TEST_P(HaptRendererGLTest, SortIsSkippedWhileTheViewStays) {
