@@ -72,11 +72,6 @@ std::string resolvePath(const std::string& value, const std::string& baseDir,
   return path.lexically_normal().string();
 }
 
-bool isPreset(const std::string& tf) {
-  for (const auto& p : TransferFunction::presetNames())
-    if (tf == p || tf == p + ".json") return true;
-  return false;
-}
 
 const std::set<std::string>& knownKeys() {
   static const std::set<std::string> keys{
@@ -225,7 +220,7 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
     view.mesh.timeStep = v.get<int>();
   } else if (key == "tf") {
     const std::string tf = string(w, key, v);
-    view.tf.tf = isPreset(tf) ? tf : resolvePath(tf, baseDir, sharedDir);
+    view.tf.tf = TransferFunction::isPresetName(tf) ? tf : resolvePath(tf, baseDir, sharedDir);
   } else if (key == "scalar_range") {
     view.tf.scalarRange = numberList(w, key, v, 2);
   } else if (key == "unit_distance") {

@@ -200,6 +200,23 @@ TetMesh loadMesh(const MeshOptions& mesh) {
   return readMesh(mesh.path, ro);
 }
 
+SeriesOptions seriesOptions(const MeshOptions& mesh) {
+  SeriesOptions so;
+  so.read.format = mesh.format;
+  so.read.qFile = mesh.qFile;
+  so.read.sanitize = mesh.sanitize;
+  so.array = mesh.array;
+  return so;
+}
+
+void checkTfRange(const std::string& tfRange, const TfOptions& tf) {
+  if (tfRange == "fixed" && TransferFunction::isPresetName(tf.tf) && !tf.scalarRange)
+    throw Error("--tf-range fixed: the shipped preset '" + tf.tf +
+                "' has no data range of its own; give --scalar-range lo,hi or a transfer-function file");
+  if (tfRange == "global" && tf.scalarRange)
+    throw Error("--tf-range global: contradicts --scalar-range (which fixes the range)");
+}
+
 Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   Scene scene;
   scene.mesh = &mesh;
@@ -215,11 +232,7 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   } catch (const Error& e) {
     throw Error(std::string("--tf: ") + e.what());
   }
-  const bool isPreset = [&] {
-    for (const auto& p : TransferFunction::presetNames())
-      if (t.tf == p || t.tf == p + ".json") return true;
-    return false;
-  }();
+  const bool isPreset = TransferFunction::isPresetName(t.tf);
   if (t.scalarRange) {
     const auto [lo, hi] = parsePair("--scalar-range", *t.scalarRange);
     if (!(lo <= hi)) throw Error("--scalar-range: '" + *t.scalarRange + "': lo must not exceed hi");

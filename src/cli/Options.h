@@ -11,6 +11,7 @@
 
 #include "core/TetMesh.h"
 #include "io/MeshReader.h"
+#include "io/Series.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 
@@ -64,6 +65,12 @@ void addMeshOptions(CLI::App& app, MeshOptions& mesh);
 void addViewOptions(CLI::App& app, ViewOptions& view);
 
 TetMesh loadMesh(const MeshOptions& mesh);
+// How `play` and `view` open the mesh argument as a series (io/Series.h).
+SeriesOptions seriesOptions(const MeshOptions& mesh);
+// The checks `--tf-range fixed|first|global` needs against the transfer-function options:
+// a shipped preset has no range of its own for `fixed`, and `global` contradicts an
+// explicit --scalar-range. Throws Error naming the option.
+void checkTfRange(const std::string& tfRange, const TfOptions& tf);
 // Builds the scene for `mesh` from the options; throws Error naming the option at fault.
 Scene makeScene(const TetMesh& mesh, const ViewOptions& view);
 glm::dvec3 parseBackground(const std::string& text);

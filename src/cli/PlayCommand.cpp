@@ -63,11 +63,6 @@ std::pair<std::size_t, std::size_t> parseRange(const std::string& text, std::siz
   return {lo, std::min(hi, count - 1)};
 }
 
-bool isPreset(const std::string& tf) {
-  for (const auto& p : TransferFunction::presetNames())
-    if (tf == p || tf == p + ".json") return true;
-  return false;
-}
 
 std::string byteSize(double bytes) {
   std::ostringstream os;
@@ -176,12 +171,7 @@ Run addPlayCommand(CLI::App& app) {
       throw Error("--time-step: ptvr play plays the steps of the series; select them with --range");
     const bool tty = isatty(STDERR_FILENO);
 
-    SeriesOptions so;
-    so.read.format = view->mesh.format;
-    so.read.qFile = view->mesh.qFile;
-    so.read.sanitize = view->mesh.sanitize;
-    so.array = view->mesh.array;
-    const Series series = Series::open(view->mesh.path, so);
+    const Series series = Series::open(view->mesh.path, seriesOptions(view->mesh));
     for (const auto& n : series.notes()) std::cerr << "ptvr play: note: " << n << "\n";
 
     const auto [lo, hi] = parseRange(opt->range, series.size());
@@ -203,12 +193,7 @@ Run addPlayCommand(CLI::App& app) {
     ViewOptions v = *view;
     v.mesh.array.clear();
     Scene scene = makeScene(series.base(), v);
-    const bool preset = isPreset(view->tf.tf);
-    if (opt->tfRange == "fixed" && preset && !view->tf.scalarRange)
-      throw Error("--tf-range fixed: the shipped preset '" + view->tf.tf +
-                  "' has no data range of its own; give --scalar-range lo,hi or a transfer-function file");
-    if (opt->tfRange == "global" && view->tf.scalarRange)
-      throw Error("--tf-range global: contradicts --scalar-range (which fixes the range)");
+    checkTfRange(opt->tfRange, view->tf);
     const glm::vec3 background(parseBackground(view->background));
 
     std::future<RangeScan> scan;

@@ -68,11 +68,6 @@ bool maybeSeries(const MeshOptions& m) {
   return hasNumberedSibling(m.path);
 }
 
-bool isPreset(const std::string& tf) {
-  for (const auto& p : TransferFunction::presetNames())
-    if (tf == p || tf == p + ".json") return true;
-  return false;
-}
 }  // namespace
 
 Run addViewCommand(CLI::App& app) {
@@ -114,12 +109,7 @@ Run addViewCommand(CLI::App& app) {
     viewer::ViewerConfig config;
     std::optional<Series> series;
     if (maybeSeries(view->mesh)) {
-      SeriesOptions so;
-      so.read.format = view->mesh.format;
-      so.read.qFile = view->mesh.qFile;
-      so.read.sanitize = view->mesh.sanitize;
-      so.array = view->mesh.array;
-      series.emplace(Series::open(view->mesh.path, so));
+      series.emplace(Series::open(view->mesh.path, seriesOptions(view->mesh)));
       // One file that is no collection: read it as a mesh (every array, --time-step).
       if (series->size() == 1 && series->kind() == Series::Kind::Single) series.reset();
     }
@@ -129,11 +119,7 @@ Run addViewCommand(CLI::App& app) {
       if (view->mesh.timeStep != 0)
         throw Error("--time-step: a series is played by its steps; go to one with the panel or `step K`");
       for (const auto& n : series->notes()) std::cerr << "ptvr view: note: " << n << "\n";
-      if (o->tfRange == "fixed" && isPreset(view->tf.tf) && !view->tf.scalarRange)
-        throw Error("--tf-range fixed: the shipped preset '" + view->tf.tf +
-                    "' has no data range of its own; give --scalar-range lo,hi or a transfer-function file");
-      if (o->tfRange == "global" && view->tf.scalarRange)
-        throw Error("--tf-range global: contradicts --scalar-range (which fixes the range)");
+      checkTfRange(o->tfRange, view->tf);
       v.mesh.array.clear();  // the base holds the one mapped array
       config.series = &*series;
       config.tfRange = o->tfRange;

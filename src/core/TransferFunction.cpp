@@ -541,6 +541,12 @@ TransferFunction TransferFunction::load(const std::string& nameOrPath) {
   return fromParaViewJson(nameOrPath);
 }
 
+bool TransferFunction::isPresetName(const std::string& name) {
+  for (const auto& p : presetNames())
+    if (name == p || name == p + ".json") return true;
+  return false;
+}
+
 std::vector<std::string> TransferFunction::presetNames() {
   std::vector<std::string> names;
   for (const auto n : ptvr::presets::names()) {

@@ -47,6 +47,9 @@ public:
   // A shipped preset by name ("default", ...), or a file path.
   static TransferFunction load(const std::string& nameOrPath);
   static std::vector<std::string> presetNames();
+  // True when `name` names a shipped preset ("viridis" or "viridis.json"), which `load`
+  // reads from the embedded presets rather than from a file.
+  static bool isPresetName(const std::string& name);
 
   // Maps the breakpoints linearly from their current range onto [lo, hi]. lo == hi
   // gives a step at that value; a single-valued function moves to (lo + hi) / 2.

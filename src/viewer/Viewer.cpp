@@ -44,11 +44,6 @@ double secondsSince(Clock::time_point t) {
 // step; afterwards the reduced-resolution image is refined.
 constexpr double kInteractionSettleSeconds = 0.25;
 
-bool isPreset(const std::string& name) {
-  for (const auto& p : TransferFunction::presetNames())
-    if (name == p || name == p + ".json") return true;
-  return false;
-}
 
 class Viewer {
 public:
@@ -536,7 +531,7 @@ private:
     }
     ImGui::Separator();
     std::vector<std::string> presets = TransferFunction::presetNames();
-    if (!isPreset(tfName_)) presets.insert(presets.begin(), tfName_);
+    if (!TransferFunction::isPresetName(tfName_)) presets.insert(presets.begin(), tfName_);
     std::string tf = tfName_;
     if (combo("tf", tf, presets)) runGuarded([&] { setTf(tf); });
     float opacity = float(opacityScale_);
