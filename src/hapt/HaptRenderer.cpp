@@ -92,16 +92,24 @@ std::vector<IsoSurface> sortedIsoSurfaces(const std::vector<IsoSurface>& surface
 
 }  // namespace
 
+// What derived data was computed from: a mesh (TetMesh::id()), one of its arrays and
+// that array's values (PointArray::revision).
+struct DataKey {
+  std::uint64_t mesh = 0;
+  std::size_t array = 0;
+  std::uint64_t revision = 0;
+  bool operator==(const DataKey&) const = default;
+};
+
 struct HaptRenderer::Gpu {
   std::unique_ptr<Context> context;
   GLVertexArray vao;
   GLBuffer positions, tets, transfer;
-  // Iso-surfaces only: the vertex gradients (vec4 per vertex) of (gradientMesh,
-  // gradientArray, gradientRevision), and the sorted values and colours (std140).
+  // Iso-surfaces only: the vertex gradients (vec4 per vertex) of `gradientKey` (and
+  // gradientVertexCount vertices), and the sorted values and colours (std140).
   GLBuffer gradients, iso;
-  std::uint64_t gradientMesh = 0;  // TetMesh::id()
-  std::size_t gradientArray = 0, gradientVertexCount = 0;
-  std::uint64_t gradientRevision = 0;
+  DataKey gradientKey;
+  std::size_t gradientVertexCount = 0;
   std::size_t isoBytes = 0;
   // Two scalar buffers: a new time step (PointArray::revision) goes into the one the last
   // draw did not read; scalarSlot is the current one.
@@ -112,14 +120,15 @@ struct HaptRenderer::Gpu {
   GLTexture psiTable;  // created on first use by HaptIntegration::PsiTable
   // HaptConfig::textureBuffers: views of positions, scalars[slot] and tets as texture buffers
   GLTexture positionsTex, scalarsTex, tetsTex;
-  // HaptIntegration::Preint: the table of `preintTf` over the array's range and the mesh's
-  // longest edge (which bounds every segment), rebuilt when any of them changes.
+  // HaptIntegration::Preint: the table of `preintTf` over the range of `preintKey`'s array
+  // and the mesh's longest edge (which bounds every segment), rebuilt when any of them
+  // changes. The longest edge is measured once per mesh (longestEdgeMesh).
   GLTexture preintTable;
   std::unique_ptr<ppi::PreintegrationTable> preint;
   TransferFunction preintTf;
-  std::uint64_t preintMesh = 0;  // TetMesh::id()
-  std::size_t preintArray = 0;
-  std::uint64_t preintRevision = 0;
+  DataKey preintKey;
+  std::uint64_t longestEdgeMesh = 0;
+  double longestEdge = 0;
   std::size_t transferBytes = 0;
   std::map<std::string, Program> programs;  // by variant
   std::unique_ptr<FloatFramebuffer> framebuffer;
@@ -298,9 +307,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const SceneVariant variant{nodeCount, int(iso.size()), scene.volume};
   std::size_t gradientBytes = 0;
   if (!iso.empty()) {
-    const auto& array = mesh.arrays[scene.array];
-    if (!gpu.gradients || gpu.gradientMesh != mesh.id() || gpu.gradientArray != scene.array ||
-        gpu.gradientVertexCount != mesh.vertexCount() || gpu.gradientRevision != array.revision) {
+    const DataKey key{mesh.id(), scene.array, mesh.arrays[scene.array].revision};
+    if (!gpu.gradients || gpu.gradientKey != key || gpu.gradientVertexCount != mesh.vertexCount()) {
       const std::vector<glm::vec3>& g = mesh.vertexGradients(scene.array);
       std::vector<glm::vec4> padded(g.size());
       for (std::size_t v = 0; v < g.size(); ++v) padded[v] = glm::vec4(g[v], 0.f);
@@ -313,10 +321,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
                         gradientBytes, gpu.limits.maxShaderStorageBlockSize);
         gpu.gradients = makeBuffer(padded.data(), gradientBytes, "hapt gradients");
       }
-      gpu.gradientMesh = mesh.id();
-      gpu.gradientArray = scene.array;
+      gpu.gradientKey = key;
       gpu.gradientVertexCount = mesh.vertexCount();
-      gpu.gradientRevision = array.revision;
     }
     const std::size_t isoBytes = iso.size() * 2 * sizeof(glm::vec4);
     if (isoBytes > std::size_t(maxBlock))
@@ -537,29 +543,33 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     glBindTextureUnit(binding::texPsi, gpu.psiTable.id());
   }
   if (config_.integration == HaptIntegration::Preint) {
-    const auto& array = mesh.arrays[scene.array];
+    const DataKey key{mesh.id(), scene.array, mesh.arrays[scene.array].revision};
     const bool sameTf = gpu.preint && gpu.preintTf.nodes().size() == scene.tf.nodes().size() &&
                         gpu.preintTf.unitDistance() == scene.tf.unitDistance() &&
                         std::equal(scene.tf.nodes().begin(), scene.tf.nodes().end(),
                                    gpu.preintTf.nodes().begin(), [](const auto& a, const auto& b) {
                                      return a.x == b.x && a.rgb == b.rgb && a.opacity == b.opacity;
                                    });
-    if (!sameTf || gpu.preintMesh != mesh.id() || gpu.preintArray != scene.array ||
-        gpu.preintRevision != array.revision) {
+    if (!sameTf || gpu.preintKey != key) {
       const auto t1 = Clock::now();
       // The data's range (clamping a scalar onto a narrower table would change the
       // segment) and the longest edge (the longest segment through any tet).
-      auto [lo, hi] = std::minmax_element(array.values.begin(), array.values.end());
-      double smin = array.values.empty() ? 0.0 : double(*lo);
-      double smax = array.values.empty() ? 1.0 : double(*hi);
+      const bool noValues = mesh.arrays[scene.array].values.empty();
+      const ScalarRange range = mesh.range(scene.array);
+      double smin = noValues ? 0.0 : double(range.lo);
+      double smax = noValues ? 1.0 : double(range.hi);
       if (!(smax > smin)) smax = smin + 1.0;
-      double longest = 0.0;
-      for (const Tet& t : mesh.tets)
-        for (int a = 0; a < 4; ++a)
-          for (int b = a + 1; b < 4; ++b)
-            longest = std::max(longest, double(glm::distance(mesh.positions[t[a]], mesh.positions[t[b]])));
+      if (gpu.longestEdgeMesh != mesh.id()) {
+        double longest = 0.0;
+        for (const Tet& t : mesh.tets)
+          for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b)
+              longest = std::max(longest, double(glm::distance(mesh.positions[t[a]], mesh.positions[t[b]])));
+        gpu.longestEdge = longest;
+        gpu.longestEdgeMesh = mesh.id();
+      }
       gpu.preint = std::make_unique<ppi::PreintegrationTable>(scene.tf, smin, smax,
-                                                              std::max(longest, 1e-30));
+                                                              std::max(gpu.longestEdge, 1e-30));
       const ppi::PreintegrationTable& t = *gpu.preint;
       if (!gpu.preintTable) {
         gpu.preintTable = GLTexture::create(GL_TEXTURE_3D);
@@ -574,9 +584,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       glTextureSubImage3D(gpu.preintTable.id(), 0, 0, 0, 0, t.scalarSamples(), t.scalarSamples(),
                           t.lengthSamples(), GL_RGBA, GL_FLOAT, t.texels().data());
       gpu.preintTf = scene.tf;
-      gpu.preintMesh = mesh.id();
-      gpu.preintArray = scene.array;
-      gpu.preintRevision = array.revision;
+      gpu.preintKey = key;
       stats.addPhase("preint table", secondsSince(t1));
       stats.notes.push_back("preint table: " + std::to_string(t.scalarSamples()) + "x" +
                             std::to_string(t.scalarSamples()) + "x" +
