@@ -143,39 +143,19 @@ double PlayReport::steadyRate() const {
 
 Player::Player(const Series& series, Renderer& renderer, const Scene& scene, PlayerConfig config)
     : series_(series), renderer_(renderer), scene_(scene), config_(std::move(config)),
-      mesh_(std::make_unique<TetMesh>(series.base())), meshKey_(series.baseTopology()) {
-  mesh_->arrays.at(0).revision = ++revision_;
-  scene_.mesh = mesh_.get();
+      mesh_(series) {
+  scene_.mesh = &mesh_.mesh();
   scene_.array = 0;
 }
 
 void Player::install(StepData& data, FrameRecord& record) {
-  const TopologyKey& key = data.topology;
-  if (key == meshKey_ && (!data.mesh || sameTopology(*data.mesh, *mesh_))) {
-    PointArray& a = mesh_->arrays[0];
-    a.values = std::move(data.scalars.values);
-    a.name = std::move(data.scalars.name);
-    a.revision = ++revision_;
-    return;
-  }
-  // A new topology: a new mesh object (allocated while the old one lives, so its address
-  // differs), which makes every renderer upload it whole.
-  std::unique_ptr<TetMesh> next;
-  if (data.mesh) {
-    next = std::make_unique<TetMesh>(std::move(*data.mesh));
-    next->arrays.assign(1, std::move(data.scalars));
-  } else {
-    next = std::make_unique<TetMesh>(series_.base());
-    next->arrays[0] = std::move(data.scalars);
-  }
-  next->arrays[0].revision = ++revision_;
+  const auto change = mesh_.install(data);
+  scene_.mesh = &mesh_.mesh();
+  if (!change) return;
   record.topologyChange = true;
-  record.note = "topology changed (" + std::to_string(mesh_->vertexCount()) + " -> " +
-                std::to_string(next->vertexCount()) + " vertices, " + std::to_string(mesh_->cellCount()) +
-                " -> " + std::to_string(next->cellCount()) + " cells): everything uploaded again";
-  mesh_ = std::move(next);
-  meshKey_ = key;
-  scene_.mesh = mesh_.get();
+  record.note = "topology changed (" + std::to_string(change->oldVertices) + " -> " +
+                std::to_string(change->newVertices) + " vertices, " + std::to_string(change->oldCells) +
+                " -> " + std::to_string(change->newCells) + " cells): everything uploaded again";
 }
 
 namespace {
@@ -262,7 +242,7 @@ PlayReport Player::play(const std::vector<std::size_t>& steps, const FrameSink& 
 double Player::staticFrameSeconds(int frames) {
   std::vector<double> seconds;
   for (int f = 0; f <= frames; ++f) {
-    mesh_->arrays[0].revision = ++revision_;
+    mesh_.touch();
     FrameStats stats;
     const auto t0 = Clock::now();
     renderer_.render(scene_, stats);

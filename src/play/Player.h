@@ -22,6 +22,7 @@
 
 #include "core/Image.h"
 #include "io/Series.h"
+#include "play/StepMesh.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 
@@ -95,7 +96,7 @@ public:
   // frame. No I/O, no write.
   double staticFrameSeconds(int frames);
 
-  const TetMesh& mesh() const { return *mesh_; }
+  const TetMesh& mesh() const { return mesh_.mesh(); }
   const Scene& scene() const { return scene_; }
 
 private:
@@ -105,9 +106,7 @@ private:
   Renderer& renderer_;
   Scene scene_;
   PlayerConfig config_;
-  std::unique_ptr<TetMesh> mesh_;
-  TopologyKey meshKey_;
-  std::uint64_t revision_ = 0;
+  StepMesh mesh_;
 };
 
 }  // namespace ptvr

@@ -24,6 +24,7 @@
 #include "io/Series.h"
 #include "play/RangeScan.h"
 #include "sort/Sorter.h"
+#include "play/StepMesh.h"
 #include "viewer/CameraControl.h"
 #include "viewer/ContextSwitch.h"
 #include "viewer/FrameScheduler.h"
@@ -245,10 +246,8 @@ private:
   // --- the time series -------------------------------------------------------------
   void startSeries(const Series& series) {
     series_ = &series;
-    seriesMesh_ = std::make_unique<TetMesh>(series.base());
-    seriesMesh_->arrays.at(0).revision = ++revision_;
-    meshKey_ = series.baseTopology();
-    scene_.mesh = seriesMesh_.get();
+    seriesMesh_ = std::make_unique<StepMesh>(series);
+    scene_.mesh = &seriesMesh_->mesh();
     scene_.array = 0;
     step_ = position_ = series.baseStep();
     loader_ = std::make_unique<StepLoader>(series);
@@ -335,31 +334,16 @@ private:
     }
     install(*item->data);
   }
-  // The step's scalars into the mesh on screen, or a new mesh for a new topology (as
-  // Player::install: allocated while the old one lives, so that it is a new object).
+  // The step's scalars into the mesh on screen, or a new mesh for a new topology
+  // (play/StepMesh.h, shared with the Player).
   void install(StepData& data) {
-    if (data.topology == meshKey_ && (!data.mesh || sameTopology(*data.mesh, *seriesMesh_))) {
-      PointArray& a = seriesMesh_->arrays[0];
-      a.values = std::move(data.scalars.values);
-      a.name = std::move(data.scalars.name);
-      a.revision = ++revision_;
-    } else {
-      std::unique_ptr<TetMesh> next;
-      if (data.mesh) {
-        next = std::make_unique<TetMesh>(std::move(*data.mesh));
-        next->arrays.assign(1, std::move(data.scalars));
-      } else {
-        next = std::make_unique<TetMesh>(series_->base());
-        next->arrays[0] = std::move(data.scalars);
-      }
-      next->arrays[0].revision = ++revision_;
+    const auto change = seriesMesh_->install(data);
+    scene_.mesh = &seriesMesh_->mesh();
+    if (change) {
       message_ = "step " + std::to_string(data.step) + ": topology changed (" +
-                 std::to_string(seriesMesh_->cellCount()) + " -> " + std::to_string(next->cellCount()) +
+                 std::to_string(change->oldCells) + " -> " + std::to_string(change->newCells) +
                  " cells): everything uploaded again";
       std::cerr << "ptvr view: " << message_ << "\n";
-      meshKey_ = data.topology;
-      scene_.mesh = next.get();
-      seriesMesh_ = std::move(next);
       ++topologyChanges_;
       cameraChanged();  // the bounds may differ: new clipping range
     }
@@ -905,10 +889,8 @@ private:
 
   // The time series (config_.series): the mesh on screen is ours.
   const Series* series_ = nullptr;
-  std::unique_ptr<TetMesh> seriesMesh_;
+  std::unique_ptr<StepMesh> seriesMesh_;
   std::unique_ptr<StepLoader> loader_;
-  TopologyKey meshKey_;
-  std::uint64_t revision_ = 0;
   std::size_t step_ = 0;               // the step on screen
   std::size_t position_ = 0;           // the step last asked for (playback goes on from it)
   std::optional<std::size_t> target_;  // asked for, not decoded yet
