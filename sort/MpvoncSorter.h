@@ -26,7 +26,9 @@
 //    concavity, a hole, separate components, a culled region) the cells on either side of
 //    the gap share no face, so nothing orders them; their order comes only from the
 //    depth-key release of sources and can be wrong. exact is false whenever the
-//    boundary is not convex or a proper subset is sorted.
+//    boundary is not convex or a proper subset is sorted. (ordersThroughNeighbors() is
+//    true, so the HAPT renderer sorts every cell, the culled ones too, and drops those
+//    from the order afterwards: culling then changes neither the order nor the image.)
 //  - Cycles (non-Delaunay meshes, folded (overlapping) geometry, round-off on nearly flat
 //    faces): when the queue empties with cells left, the remaining cell with the largest
 //    depth key (ties: lowest id) is released although something behind it is not
@@ -50,6 +52,7 @@ public:
   // `key` orders the release of sources and the choice of the cell that breaks a cycle.
   explicit MpvoncSorter(DepthKeyKind key = DepthKeyKind::centroid) : kind_(key) {}
   std::string name() const override { return "mpvonc"; }
+  bool ordersThroughNeighbors() const override { return true; }
   void prepare(const TetMesh& mesh) override;
   SortResult sort(const SortView& view, std::span<const std::uint32_t> cells = {}) override;
 

@@ -60,6 +60,17 @@ public:
   // the next sort() or prepare()), or 0 when the sorter has none. Never 0 when onGpu();
   // a GL sorter that also reads its order back (bitonic by default) has both.
   virtual unsigned glOrderBuffer() const { return 0; }
+  // True when the order of two cells can depend on the cells between them. MPVONC orders
+  // cells through the faces they share, so sorting a subset that leaves out the cells
+  // between two kept ones (a culled transparent region) drops the arcs that ordered them,
+  // and the release heuristic decides instead; on a non-convex mesh even a subset that
+  // keeps every cell along the drawn rays (frustum culling) changes which cells start the
+  // sort. A renderer that culls cells must then sort all of them and drop the culled ones
+  // from the order afterwards; the cells it draws keep the order they have without
+  // culling. Key sorters (radix, std,
+  // bitonic) order each cell by its own key: the order of a subset is the full order
+  // restricted to it, and they return false.
+  virtual bool ordersThroughNeighbors() const { return false; }
 };
 
 // Options every sorter accepts (those that do not use one ignore it).

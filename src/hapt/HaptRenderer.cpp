@@ -394,6 +394,14 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       frustumClip = localToClip;
     }
   }
+  // A sorter that orders through shared faces (MPVONC, Sorter::ordersThroughNeighbors)
+  // sorts every cell, the culled ones included, and the culled ones are dropped from its
+  // order afterwards: the drawn cells then keep exactly the order they have without
+  // culling (on a non-convex mesh a subset would change which cells start the sort, and
+  // so the heuristic order across gaps). Key sorters sort `subset` itself.
+  const bool filterAfterSort = gpu.sorter->ordersThroughNeighbors() && drawCount < mesh.cellCount();
+  const std::span<const std::uint32_t> sortSet =
+      filterAfterSort ? std::span<const std::uint32_t>() : subset;
   stats.setCounter("cells culled", double(emptyCulled));
   stats.setCounter("cells outside the view", double(mesh.cellCount() - emptyCulled - drawCount));
   stats.setCounter("cells drawn", double(drawCount));
@@ -420,7 +428,20 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const bool skipSort = reuse || drawCount == 0;
   std::size_t uploadedBytes = 0;
   if (!skipSort) {
-    const SortResult sorted = gpu.sorter->sort(view, subset);
+    SortResult sorted = gpu.sorter->sort(view, sortSet);
+    if (filterAfterSort) {
+      if (gpu.sorter->onGpu())
+        throw Error("HaptRenderer::render: --sorter " + config_.sorter +
+                    " orders through neighbours on the GPU; its order cannot be filtered");
+      std::vector<std::uint8_t> drawn(mesh.cellCount(), 0);
+      for (const std::uint32_t c : subset) drawn[c] = 1;
+      std::erase_if(sorted.order, [&](std::uint32_t c) { return !drawn[c]; });
+      stats.notes.push_back("sort: " + gpu.sorter->name() + " ordered all " +
+                            std::to_string(mesh.cellCount()) +
+                            " cells and the culled ones were dropped from the order, so that "
+                            "culling leaves the order of the drawn cells as it is");
+    }
+    stats.setCounter("cells sorted", double(filterAfterSort ? mesh.cellCount() : drawCount));
     if (gpu.sorter->onGpu()) {
       if (gpu.sorter->glOrderBuffer() == 0)
         throw Error("HaptRenderer::render: --sorter " + config_.sorter +

@@ -397,6 +397,54 @@ TEST_P(HaptRendererGLTest, CullingLeavesTheImageUnchanged) {
   }
 }
 
+// MPVONC orders cells through the faces they share, so culling the transparent cells
+// between two visible regions would cut the arcs that order them (Sorter.h,
+// ordersThroughNeighbors). An 8³ Kuhn block holds a blue block A at the back and, in
+// front of it across a transparent gap, a red plate B joined to a leg that reaches behind
+// A. Seen from this side, B's cells are chained from the leg without passing through the
+// gap: sorting only the visible cells drew parts of the plate before A (max |diff| 0.18
+// against culling off). The renderer sorts every cell for such a sorter and filters the
+// order, so culling on and off must agree exactly.
+TEST_P(HaptRendererGLTest, MpvoncOrderIsUnchangedByCulling) {
+  TetMesh mesh = ptvr::testing::kuhnGrid(8, 8, 8, 1.0 / 8.0);
+  PointArray a{"s", {}};
+  auto in = [](double v, double lo, double hi) { return v >= lo - 1e-9 && v <= hi + 1e-9; };
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+    const glm::dvec3 p = mesh.worldPosition(std::uint32_t(v));
+    float s = 0.f;
+    const bool slice = in(p.y, 0.25, 0.75);
+    if (slice && in(p.x, 0.375, 0.625) && in(p.z, 0.125, 0.375)) s = 0.9f;  // A
+    if (slice && in(p.z, 0.75, 1.0)) s = 0.6f;                              // B: plate
+    if (slice && in(p.x, 0.0, 0.125)) s = 0.6f;                             // B: leg
+    a.values.push_back(s);
+  }
+  mesh.arrays = {a};
+  Scene scene;
+  scene.mesh = &mesh;
+  scene.camera = Camera::reset(mesh.bounds());
+  scene.camera.azimuth(55);
+  scene.camera.elevation(-15);
+  scene.camera.orthogonalizeViewUp();
+  scene.camera.resetClippingRange(mesh.bounds());
+  // Zero opacity below 0.5 (cells whose four values are 0 are culled), red at 0.6, blue at 0.9.
+  scene.tf = TransferFunction({{0.0, {1, 0, 0}, 0.0}, {0.5, {1, 0, 0}, 0.0}, {0.5, {1, 0, 0}, 6.0},
+                               {0.6, {1, 0, 0}, 6.0}, {0.9, {0, 0, 1}, 6.0}, {1.0, {0, 0, 1}, 6.0}},
+                              1.0);
+  scene.width = scene.height = 96;
+  FrameStats on, off;
+  const ImageRGBA culled =
+      HaptRenderer({.backend = GetParam(), .sorter = "mpvonc", .cull = true}).render(scene, on);
+  const ImageRGBA full =
+      HaptRenderer({.backend = GetParam(), .sorter = "mpvonc", .cull = false}).render(scene, off);
+  const double d = maxAbsDiff(culled, full);
+  std::printf("mpvonc cull on vs off (%s): %.0f of %zu cells culled, max abs %.2e\n",
+              GetParam().c_str(), counter(on, "cells culled"), mesh.cellCount(), d);
+  EXPECT_GT(counter(on, "cells culled"), double(mesh.cellCount()) / 3);
+  EXPECT_EQ(counter(on, "cells sorted"), double(mesh.cellCount()));
+  EXPECT_TRUE(hasNote(on, "the culled ones were dropped from the order"));
+  EXPECT_EQ(d, 0.0);
+}
+
 // The profiling variant that fetches the mesh through texture buffers draws the same
 // image as the shader storage buffers, in both interpolation modes and after a new step.
 TEST_P(HaptRendererGLTest, TextureBufferFetchMatchesStorageBuffers) {

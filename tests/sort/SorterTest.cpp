@@ -109,6 +109,27 @@ TEST_P(AnySorter, PermutationOfSubsetInAnyOrder) {
   }
 }
 
+// What ordersThroughNeighbors() promises: a sorter that returns false orders a subset
+// (in increasing ids, as the renderer's culling passes it) exactly as the full order
+// restricted to it, so culling cannot reorder the cells that stay. MPVONC returns true.
+TEST_P(AnySorter, SubsetOrderIsTheFullOrderRestricted) {
+  const TetMesh mesh = kuhnGrid(5, 5, 5);
+  auto s = make(mesh);
+  EXPECT_EQ(s->ordersThroughNeighbors(), sorterName() == "mpvonc");
+  if (s->ordersThroughNeighbors()) GTEST_SKIP() << sorterName() << " orders through neighbours";
+  std::mt19937 rng(7);
+  std::vector<std::uint8_t> keep(mesh.cellCount());
+  std::vector<std::uint32_t> subset;
+  for (std::uint32_t c = 0; c < mesh.cellCount(); ++c)
+    if ((keep[c] = rng() % 4 == 0)) subset.push_back(c);
+  for (bool parallel : {false, true}) {
+    const SortView v = randomView(mesh, rng, parallel);
+    std::vector<std::uint32_t> restricted = s->sort(v).order;
+    std::erase_if(restricted, [&](std::uint32_t c) { return !keep[c]; });
+    EXPECT_EQ(s->sort(v, subset).order, restricted) << (parallel ? "parallel" : "perspective");
+  }
+}
+
 // Same view twice, same order: no state leaks between calls.
 TEST_P(AnySorter, Deterministic) {
   const TetMesh mesh = kuhnGrid(5, 4, 3);
