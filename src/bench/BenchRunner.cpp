@@ -467,7 +467,7 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
     TetMesh mesh;
     Scene scene;
     try {
-      mesh = cli::loadMesh(bs.view.mesh);
+      mesh = cli::loadMesh(bs.view.mesh, cli::ArraysNeeded::Mapped);
       scene = cli::makeScene(mesh, bs.view);
     } catch (const Error& e) {
       throw Error("bench: scene '" + bs.name + "': " + e.what());

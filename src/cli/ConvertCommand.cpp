@@ -19,7 +19,7 @@ Run addConvertCommand(CLI::App& app) {
     if (!*cmd) return -1;
     if (out->size() < 4 || out->substr(out->size() - 4) != ".vtu")
       throw Error("convert: output '" + *out + "' must end in .vtu");
-    const TetMesh m = loadMesh(*mesh);
+    const TetMesh m = loadMesh(*mesh, ArraysNeeded::All);
     writeVtu(m, *out);
     std::cerr << "ptvr convert: wrote " << m.cellCount() << " tetrahedra, " << m.vertexCount()
               << " vertices, " << m.arrays.size() << " point arrays to " << *out << "\n";

@@ -13,7 +13,7 @@ Run addInfoCommand(CLI::App& app) {
   addMeshOptions(*cmd, *mesh);
   return [cmd, mesh]() -> int {
     if (!*cmd) return -1;
-    const TetMesh m = loadMesh(*mesh);
+    const TetMesh m = loadMesh(*mesh, ArraysNeeded::All);
     std::cout << describeMesh(m);
     return 0;
   };

@@ -190,8 +190,9 @@ RendererOptions makeRendererOptions(const ViewOptions& view) {
   return ro;
 }
 
-TetMesh loadMesh(const MeshOptions& mesh) {
+TetMesh loadMesh(const MeshOptions& mesh, ArraysNeeded needed) {
   ReadOptions ro;
+  ro.firstArrayOnly = needed == ArraysNeeded::Mapped;
   ro.format = mesh.format;
   ro.qFile = mesh.qFile;
   ro.timeStep = mesh.timeStep;

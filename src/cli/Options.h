@@ -64,7 +64,12 @@ void addMeshOptions(CLI::App& app, MeshOptions& mesh);
 // Adds every shared render option (camera, TF, size, renderer, backend, ...).
 void addViewOptions(CLI::App& app, ViewOptions& view);
 
-TetMesh loadMesh(const MeshOptions& mesh);
+// Which point arrays a command needs from the file. Without --array, `Mapped` reads only
+// the one the scene maps (ReadOptions::firstArrayOnly: the first); `All` reads every
+// array (info lists them, convert writes them, view switches between them). With
+// --array, both read only that one.
+enum class ArraysNeeded { All, Mapped };
+TetMesh loadMesh(const MeshOptions& mesh, ArraysNeeded needed);
 // How `play` and `view` open the mesh argument as a series (io/Series.h).
 SeriesOptions seriesOptions(const MeshOptions& mesh);
 // The checks `--tf-range fixed|first|global` needs against the transfer-function options:

@@ -53,6 +53,9 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
   }
   os.unsetf(std::ios::floatfield);
   for (const auto& n : stats.notes) os << "  note: " << n << "\n";
+  // What the reader did, e.g. "point arrays loaded: 1 of 7 (...)" (render reads only the
+  // mapped array; `ptvr info` reads them all).
+  for (const auto& n : scene.mesh->readerNotes) os << "  reader: " << n << "\n";
   os << "camera: " << scene.camera.toOptions() << "\n";
 }
 
@@ -71,7 +74,7 @@ Run addRenderCommand(CLI::App& app) {
     if (!*cmd) return -1;
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    const TetMesh mesh = loadMesh(view->mesh);
+    const TetMesh mesh = loadMesh(view->mesh, ArraysNeeded::Mapped);
     const Scene scene = makeScene(mesh, *view);
     const glm::dvec3 background = parseBackground(view->background);
     const double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();

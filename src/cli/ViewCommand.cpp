@@ -51,7 +51,7 @@ bool hasNumberedSibling(const std::filesystem::path& file) {
 
 // Whether the input names a series (opened as one, which reads its first step): a .pvd,
 // a printf pattern, an array glob, or a file with numbered siblings. Anything else is
-// one mesh, read as `render` reads it (every array, --time-step).
+// one mesh, read with every array (the panel switches between them) and --time-step.
 bool maybeSeries(const MeshOptions& m) {
   namespace fs = std::filesystem;
   const std::string ext = fs::path(m.path).extension().string();
@@ -125,7 +125,7 @@ Run addViewCommand(CLI::App& app) {
       config.tfRange = o->tfRange;
       config.title = series->spec() + " (" + std::to_string(series->size()) + " steps)";
     } else {
-      mesh.emplace(loadMesh(view->mesh));
+      mesh.emplace(loadMesh(view->mesh, ArraysNeeded::All));
       config.title = view->mesh.path;
     }
     const TetMesh& shown = series ? series->base() : *mesh;

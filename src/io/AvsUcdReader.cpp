@@ -112,6 +112,10 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
     soup.offsets.push_back(std::int64_t(soup.connectivity.size()));
   }
 
+  // firstArrayOnly: only the first component's columns are parsed and stored; the
+  // others are split into tokens (to check the line's shape) and left alone.
+  const bool firstOnly = options.firstArrayOnly && options.arrays.empty();
+  std::size_t componentsInFile = 0;
   if (nd > 0) {
     // "ncomp len1 len2 ...", then ncomp lines "label, units", then nnodes lines "id values".
     if (!scan.next(tok)) scan.failAtEnd("expected the node data header \"ncomp len1 len2 ...\"");
@@ -143,7 +147,10 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
       scan.fail("node data of " + std::to_string(total) + " values for each of " + withCommas(nodes) +
                 " nodes cannot fit in the " + withCommas(scan.remaining()) +
                 " bytes left: a truncated file or a wrong header");
-    std::vector<std::vector<double>> values(static_cast<std::size_t>(total), std::vector<double>(nodes));
+    componentsInFile = labels.size();
+    if (firstOnly) labels.resize(1);
+    const long long parsed = firstOnly ? lengths[0] : total;
+    std::vector<std::vector<double>> values(static_cast<std::size_t>(parsed), std::vector<double>(nodes));
     std::vector<char> seen(nodes, 0);
     for (long long n = 0; n < nn; ++n) {
       if (!scan.next(tok))
@@ -157,7 +164,7 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
       if (it == index.end()) scan.fail("node data for node " + std::to_string(id) + ", which the file does not define");
       if (seen[std::size_t(it->second)]) scan.fail("node data for node " + std::to_string(id) + " appears twice");
       seen[std::size_t(it->second)] = 1;
-      for (long long k = 0; k < total; ++k)
+      for (long long k = 0; k < parsed; ++k)
         values[std::size_t(k)][std::size_t(it->second)] =
             scan.number(tok[std::size_t(1 + k)], "value", nonFinite);
     }
@@ -198,7 +205,11 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
     }
   }
   // Cell data and model data follow; ptvr renders point data only.
-  return meshFromCells(soup, path, "AVS UCD ASCII (.inp)", options);
+  TetMesh mesh = meshFromCells(soup, path, "AVS UCD ASCII (.inp)", options);
+  if (firstOnly && componentsInFile > 1 && !mesh.arrays.empty())
+    mesh.readerNotes.push_back("point arrays loaded: 1 of " + std::to_string(componentsInFile) + " ('" +
+                               mesh.arrays[0].name + "', the first; --array picks another)");
+  return mesh;
 }
 
 }  // namespace ptvr::io

@@ -33,7 +33,7 @@
 //   file's energy is zero, as in Combustion). Only a point with
 //   iblank 0 is blanked (cells using it are dropped); other values, such as the -1
 //   fringe flag in Oxygen Post, keep the point.
-// - Exodus II: every node variable of the chosen time step; TetMesh::times lists the
+// - Exodus II: every node variable of the chosen time step (or the asked ones); TetMesh::times lists the
 //   time values of all steps.
 // - readerNotes: what the file held and what was done to it ("cells in file: ...",
 //   "37,479 hexahedra split into 187,395 tetrahedra", VTK warnings).
@@ -55,7 +55,22 @@ namespace ptvr {
 struct ReadOptions {
   std::string format;      // "" = by extension; else vtu|vtk|inp|plot3d|exodus|off
   std::string qFile;       // PLOT3D solution file (--q); when set, the mesh is PLOT3D
-  std::vector<std::string> arrays;  // point arrays to load; empty = all
+  std::vector<std::string> arrays;  // point arrays to load; empty = all (or see below)
+  // With `arrays` empty: load only the array that --array defaults to, the mesh's
+  // arrays[0] as a full read would produce it (the file's first numeric point array that
+  // is no reader bookkeeping; a vector V yields V, its magnitude, and V_X, V_Y, V_Z), name
+  // and values bit for bit. The others are not read from the file where the format
+  // allows: vtu (VTK's array selection; a first array that yields nothing numeric, such
+  // as a string array, falls back to reading all), Exodus (point result array status),
+  // ASCII .inp (the other columns are split but not parsed or stored). PLOT3D computes no
+  // Pressure (function 110), but VTK's reader reads the whole q file and derives
+  // Density, StagnationEnergy and Momentum; legacy .vtk and binary .inp are read whole
+  // (vtkDataReader parses a skipped attribute to get past it) and the rest is dropped.
+  // readerNotes says "point arrays loaded: 1 of N ...". With `sanitize`, the repairs
+  // compare only the loaded array (as with --array), so merges may differ from a full
+  // read's. For commands that map one array (render, bench, play); info, convert and
+  // view need every array.
+  bool firstArrayOnly = false;
   int timeStep = 0;        // Exodus / multi-step: which step to load
   // --sanitize: drop cells using non-finite vertices, merge coincident vertices, drop
   // repeated-vertex and duplicate cells, remove unused vertices, and say so in

@@ -669,6 +669,7 @@ Series Series::open(const std::string& spec, const SeriesOptions& options) {
     s.kind_ = Kind::ArrayGlob;
     ReadOptions ro = options.read;
     ro.arrays.clear();
+    ro.firstArrayOnly = false;  // every array may be a step
     auto whole = std::make_shared<TetMesh>(lockedRead(spec, ro));
     std::vector<std::string> names;
     for (const auto& a : whole->arrays)
@@ -737,6 +738,9 @@ TetMesh Series::readStepMesh(std::size_t k) const {
   ReadOptions ro = options_.read;
   ro.arrays.clear();
   if (!st.array.empty()) ro.arrays = {st.array};
+  // No name yet (the base of a series opened without --array): the step keeps only the
+  // first array (takeArray), so only that one is read from the file.
+  ro.firstArrayOnly = st.array.empty();
   return lockedRead(st.path, ro);
 }
 

@@ -34,7 +34,7 @@
 namespace ptvr {
 
 struct SeriesOptions {
-  ReadOptions read;   // format, qFile (arrays and timeStep are set per step)
+  ReadOptions read;   // format, qFile (arrays, firstArrayOnly and timeStep are set per step)
   std::string array;  // the point array to map ("" = the first); a glob selects one
                       // array per step from a single file
 };

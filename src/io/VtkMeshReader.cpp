@@ -111,6 +111,9 @@ bool bookkeepingArray(const std::string& name) {
          name == "ObjectId" || name == "IBlank";
 }
 
+// ReadOptions::firstArrayOnly in effect: no array named, only the first wanted.
+bool firstOnly(const ReadOptions& options) { return options.firstArrayOnly && options.arrays.empty(); }
+
 bool wanted(const std::string& name, const std::string& base, const ReadOptions& options) {
   if (options.arrays.empty()) return true;
   for (const auto& a : options.arrays)
@@ -122,6 +125,9 @@ void convertArrays(vtkDataSet* ds, const ReadOptions& options, Piece& piece) {
   vtkPointData* pd = ds->GetPointData();
   const vtkIdType n = ds->GetNumberOfPoints();
   for (int i = 0; i < pd->GetNumberOfArrays(); ++i) {
+    // firstArrayOnly: the first array that yields something is the one; the readers that
+    // can select before reading already left out the rest, the others drop it here.
+    if (firstOnly(options) && !piece.arrays.empty()) break;
     vtkDataArray* a = pd->GetArray(i);  // null for string arrays
     if (!a) continue;
     const std::string name = a->GetName() ? a->GetName() : "array" + std::to_string(i);
@@ -438,6 +444,18 @@ void checkRequestedArrays(const TetMesh& mesh, const ReadOptions& options,
   }
 }
 
+// firstArrayOnly: says in readerNotes how many of the file's point arrays were loaded,
+// and how (`how`: "", or why the others were still read).
+void noteFirstOnly(TetMesh& mesh, const ReadOptions& options, const std::vector<std::string>& inFile,
+                   const std::string& how) {
+  if (!firstOnly(options)) return;
+  std::size_t n = 0;
+  for (const auto& name : inFile) n += bookkeepingArray(name) ? 0 : 1;
+  if (n <= 1 || mesh.arrays.empty()) return;
+  mesh.readerNotes.push_back("point arrays loaded: 1 of " + std::to_string(n) + " ('" +
+                             mesh.arrays[0].name + "', the first; --array picks another)" + how);
+}
+
 std::vector<Piece> leaves(vtkDataObject* data, const std::string& path, const ReadOptions& options,
                           VtkCapture& capture) {
   std::vector<Piece> pieces;
@@ -482,12 +500,35 @@ TetMesh readVtu(const std::string& path, const ReadOptions& options) {
       if (us != std::string::npos) sel->EnableArray(a.substr(0, us).c_str());
     }
   }
+  // firstArrayOnly: only the first name that is no bookkeeping; the reader then never
+  // decodes the others. Should it yield nothing numeric (a string array), read them all
+  // and let convertArrays take the first that does, as a full read would.
+  std::string first;
+  if (firstOnly(options))
+    for (const auto& name : available)
+      if (!bookkeepingArray(name)) {
+        first = name;
+        break;
+      }
+  if (!first.empty()) {
+    sel->DisableAllArrays();
+    sel->EnableArray(first.c_str());
+  }
   reader->GetCellDataArraySelection()->DisableAllArrays();
   reader->Update();
   capture.check("readVtu", path);
   auto pieces = leaves(reader->GetOutput(), path, options, capture);
+  std::string how;
+  if (!first.empty() && pieces[0].arrays.empty() && available.size() > 1) {
+    sel->EnableAllArrays();
+    reader->Update();
+    capture.check("readVtu", path);
+    pieces = leaves(reader->GetOutput(), path, options, capture);
+    how = " (the first, '" + first + "', is not numeric: every array was read)";
+  }
   TetMesh mesh = assemble(pieces, path, "VTK XML unstructured grid (.vtu)", false);
   checkRequestedArrays(mesh, options, available);
+  noteFirstOnly(mesh, options, available, how);
   addWarnings(capture, mesh);
   return mesh;
 }
@@ -509,6 +550,8 @@ TetMesh readLegacyVtk(const std::string& path, const ReadOptions& options) {
   auto pieces = leaves(out, path, options, capture);
   TetMesh mesh = assemble(pieces, path, "VTK legacy (.vtk)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(out));
+  noteFirstOnly(mesh, options, pointArrayNames(out),
+                "; VTK's legacy reader parses every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
 }
@@ -527,6 +570,8 @@ TetMesh readAvsUcd(const std::string& path, const ReadOptions& options) {
   auto pieces = leaves(reader->GetOutput(), path, options, capture);
   TetMesh mesh = assemble(pieces, path, "AVS UCD binary (.inp)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(reader->GetOutput()));
+  noteFirstOnly(mesh, options, pointArrayNames(reader->GetOutput()),
+                "; VTK's binary UCD reader reads every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
 }
@@ -550,7 +595,9 @@ TetMesh readPlot3d(const std::string& path, const ReadOptions& options) {
     reader->SetByteOrderToBigEndian();
   else
     reader->SetByteOrderToLittleEndian();
-  const bool all = options.arrays.empty();
+  // firstArrayOnly: the first array is Density (VTK derives it before anything else), so
+  // no Pressure; VTK's reader still reads the whole q file and derives the others.
+  const bool all = options.arrays.empty() && !options.firstArrayOnly;
   if (!options.qFile.empty() &&
       (all || std::find(options.arrays.begin(), options.arrays.end(), "Pressure") != options.arrays.end()))
     reader->AddFunction(110);  // pressure, from density, momentum and energy (gamma 1.4)
@@ -568,6 +615,9 @@ TetMesh readPlot3d(const std::string& path, const ReadOptions& options) {
   checkRequestedArrays(mesh, options,
                        {"Density", "StagnationEnergy", "Momentum", "Momentum_X", "Momentum_Y",
                         "Momentum_Z", "Pressure"});
+  if (!options.qFile.empty())
+    noteFirstOnly(mesh, options, {"Density", "StagnationEnergy", "Momentum", "Pressure"},
+                  "; no Pressure computed, but VTK's PLOT3D reader reads the whole q file");
   addWarnings(capture, mesh);
   return mesh;
 }
@@ -586,7 +636,11 @@ TetMesh readExodus(const std::string& path, const ReadOptions& options) {
   std::vector<std::string> available;
   for (int i = 0; i < reader->GetNumberOfPointResultArrays(); ++i)
     available.push_back(reader->GetPointResultArrayName(i));
-  if (options.arrays.empty()) {
+  if (firstOnly(options) && !available.empty()) {
+    // Only the first node variable is read from the file (all are numeric).
+    reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 0);
+    reader->SetPointResultArrayStatus(available[0].c_str(), 1);
+  } else if (options.arrays.empty()) {
     reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
   } else {
     reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 0);
@@ -627,6 +681,7 @@ TetMesh readExodus(const std::string& path, const ReadOptions& options) {
     mesh.readerNotes.push_back("time step " + std::to_string(options.timeStep) + " of " +
                                std::to_string(times.size()) + " loaded");
   checkRequestedArrays(mesh, options, available);
+  noteFirstOnly(mesh, options, available, "");
   addWarnings(capture, mesh);
   return mesh;
 }

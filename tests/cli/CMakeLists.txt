@@ -129,3 +129,8 @@ add_test(NAME cli.render.interrupted_leaves_no_file COMMAND bash
   "${PROJECT_SOURCE_DIR}/tests/io/interrupted_render.sh" ${PTVR_EXE}
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" "${PTVR_TEST_OUTPUT}/interrupted")
 set_tests_properties(cli.render.interrupted_leaves_no_file PROPERTIES LABELS cpu TIMEOUT 60)
+# Without --array, render reads only the mapped array (issue 10): a garbage second array
+# does not stop it; info, which lists every array, reports it.
+add_test(NAME cli.render.first_array_only COMMAND "${CMAKE_COMMAND}" -DPTVR=${PTVR_EXE}
+  -DOUT_DIR=${PTVR_TEST_OUTPUT}/first_array -P "${CMAKE_CURRENT_SOURCE_DIR}/first_array.cmake")
+set_tests_properties(cli.render.first_array_only PROPERTIES LABELS cpu)

@@ -1,6 +1,7 @@
 # Mesh readers and writer: the shared real meshes, hand-made bad files, round trips.
 ptvr_add_test(ptvr_io_test LABELS cpu
   SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp TempFileGuardTest.cpp
-  LIBS ptvr_io)
+    FirstArrayTest.cpp FirstArrayExodusTest.cpp
+  LIBS ptvr_io VTK::exodusII)
 # gl/BufferLimits.h is GL-free (the check, not the query), so its test needs no context.
 ptvr_add_test(ptvr_buffer_limits_test LABELS cpu SOURCES BufferLimitsTest.cpp LIBS ptvr_core)
