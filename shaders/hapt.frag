@@ -39,7 +39,13 @@ flat in vec4 gScalar;
 // gl_FragCoord, so no matrix inverse per fragment.
 uniform vec2 uRayScale;
 uniform vec2 uRayOffset;
-uniform bool uPerspective;
+// The projection is part of the variant (HAPT_ORTHOGRAPHIC), so every branch
+// on it folds away at compile time.
+#ifdef HAPT_ORTHOGRAPHIC
+const bool kPerspective = false;
+#else
+const bool kPerspective = true;
+#endif
 uniform float uNear;
 uniform float uFar;
 
@@ -77,8 +83,8 @@ vec3 haptExactSegment() {
   vec2 xy = gl_FragCoord.xy * uRayScale + uRayOffset;
   // t is the eye-space depth along the ray: rays start at the eye (perspective) or on the
   // camera plane (orthographic) and are clipped to [near, far] like the camera's.
-  vec3 o = uPerspective ? vec3(0.0) : vec3(xy, 0.0);
-  vec3 d = uPerspective ? vec3(xy, -1.0) : vec3(0.0, 0.0, -1.0);
+  vec3 o = kPerspective ? vec3(0.0) : vec3(xy, 0.0);
+  vec3 d = kPerspective ? vec3(xy, -1.0) : vec3(0.0, 0.0, -1.0);
   float t0 = uNear, t1 = uFar;
   float dl = length(d);
 #if HAPT_ISO_COUNT > 0
@@ -133,7 +139,7 @@ vec4 haptIsoSurface(int i, float u) {
   if (gExact == 0u) {
     float z = mix(gDepth.x, gDepth.y, u);
     vec2 xy = gl_FragCoord.xy * uRayScale + uRayOffset;
-    p = uPerspective ? vec3(xy * -z, z) : vec3(xy, z);
+    p = kPerspective ? vec3(xy * -z, z) : vec3(xy, z);
     g = mix(gGradientFront, gGradientBack, u);
   } else
 #endif
@@ -142,7 +148,7 @@ vec4 haptIsoSurface(int i, float u) {
     g = vec3(0.0);
     for (int f = 0; f < 4; ++f) g += (dot(gPlane[f].xyz, p) + gPlane[f].w) * gGradient[f];
   }
-  vec3 toEye = uPerspective ? -p : vec3(0.0, 0.0, 1.0);
+  vec3 toEye = kPerspective ? -p : vec3(0.0, 0.0, 1.0);
   vec3 toLight = uIsoLight.w != 0.0 ? uIsoLight.xyz - p : toEye;
   vec4 c = haptIsoColor(i);
   return isoShade(c.rgb, c.a, uIsoMaterial, g, toEye, toLight);

@@ -67,7 +67,13 @@ layout(std430, binding = PTVR_BINDING_SSBO_GRADIENTS) readonly buffer Gradients 
 // mesh origin is folded in on the CPU in double, so the GPU never sees large coordinates.
 uniform mat4 uModelView;
 uniform mat4 uProjection;
-uniform bool uPerspective;
+// The projection is part of the variant (HAPT_ORTHOGRAPHIC), so every branch
+// on it folds away at compile time.
+#ifdef HAPT_ORTHOGRAPHIC
+const bool kPerspective = false;
+#else
+const bool kPerspective = true;
+#endif
 uniform float uNear;  // eye-space depth of the near plane
 uniform float uFar;
 uniform vec2 uRayScale;  // eye-space ray xy per pixel (hapt.frag)
@@ -122,7 +128,7 @@ void writeCellOutputs() {
 // A point on the eye ray through `eye`, at depth D between the near and far planes.
 void emitOnRay(vec3 eye) {
   float depth = 0.5 * (uNear + uFar);
-  vec3 p = uPerspective ? eye * (depth / -eye.z) : vec3(eye.xy, -depth);
+  vec3 p = kPerspective ? eye * (depth / -eye.z) : vec3(eye.xy, -depth);
   gl_Position = uProjection * vec4(p, 1.0);
   writeCellOutputs();
 #ifndef HAPT_EXACT
@@ -181,14 +187,14 @@ void emitNearClipped(vec3 eye[4]) {
   bool any = false;
   for (int i = 0; i < 4; ++i) {
     if (-eye[i].z >= uNear) {
-      vec2 q = uPerspective ? eye[i].xy / -eye[i].z : eye[i].xy;
+      vec2 q = kPerspective ? eye[i].xy / -eye[i].z : eye[i].xy;
       lo = min(lo, q); hi = max(hi, q); any = true;
     }
     for (int j = i + 1; j < 4; ++j) {
       float di = -eye[i].z - uNear, dj = -eye[j].z - uNear;
       if ((di < 0.0) != (dj < 0.0)) {
         vec3 x = mix(eye[i], eye[j], di / (di - dj));
-        vec2 q = uPerspective ? x.xy / uNear : x.xy;
+        vec2 q = kPerspective ? x.xy / uNear : x.xy;
         lo = min(lo, q); hi = max(hi, q); any = true;
       }
     }
@@ -270,13 +276,13 @@ void main() {
   float s[4];
   fetchCell(eye, s);
   bool behind = false;
-  for (int k = 0; k < 4; ++k) behind = behind || (uPerspective && -eye[k].z < 0.5 * uNear);
+  for (int k = 0; k < 4; ++k) behind = behind || (kPerspective && -eye[k].z < 0.5 * uNear);
   if (!setExactCell(eye, s)) return;
   if (behind) {
     emitNearClipped(eye);
     return;
   }
-  HaptProjection r = haptClassify(eye, s, uPerspective);
+  HaptProjection r = haptClassify(eye, s, kPerspective);
   if (r.kind == 0) return;
   // The silhouette: the fan's outer corners in order (3 or 4 of them), in ray space.
   int corners = r.kind == 4 ? 4 : 3;
@@ -342,7 +348,7 @@ void main() {
     if (setExactCell(eye, s)) emitNearClipped(eye);
     return;
   }
-  HaptProjection r = haptClassify(eye, s, uPerspective);
+  HaptProjection r = haptClassify(eye, s, kPerspective);
   vec3 thick = vec3(r.frontScalar, r.backScalar, r.thickness);
 #if HAPT_ISO_COUNT > 0
   vec3 frontGradient = gradientAt(eye, r.front), backGradient = gradientAt(eye, r.back);

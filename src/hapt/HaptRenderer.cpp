@@ -65,6 +65,7 @@ struct SceneVariant {
   int nodeCount = 0;
   int isoCount = 0;     // HAPT_ISO_COUNT; 0: no iso code at all
   bool volume = true;   // false: HAPT_NO_VOLUME
+  bool parallel = false;  // HAPT_ORTHOGRAPHIC: parallel projection
 };
 
 // The shader variant's name (the program cache key, and the note in FrameStats).
@@ -76,7 +77,7 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
   return std::to_string(v.nodeCount) + (exact ? " exact" : " hapt") +
          (linear ? " linear" : table ? " table" : preint ? " preint" : " ppi") +
          (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) : std::string()) +
-         (v.volume ? "" : " no-volume") +
+         (v.volume ? "" : " no-volume") + (v.parallel ? " parallel" : " perspective") +
          (config.constantFragment ? " constant-fragment" : "") +
          (config.textureBuffers ? " texture-buffers" : "");
 }
@@ -175,6 +176,7 @@ struct HaptRenderer::Gpu {
     desc.defines = {"HAPT_NODE_COUNT " + std::to_string(variant.nodeCount)};
     if (variant.isoCount > 0) desc.defines.push_back("HAPT_ISO_COUNT " + std::to_string(variant.isoCount));
     if (!variant.volume) desc.defines.push_back("HAPT_NO_VOLUME");
+    if (variant.parallel) desc.defines.push_back("HAPT_ORTHOGRAPHIC");
     if (exact) desc.defines.push_back("HAPT_EXACT");
     if (linear) desc.defines.push_back("HAPT_INTEGRATE_LINEAR");
     if (table) desc.defines.push_back("HAPT_PSI_TABLE");
@@ -304,7 +306,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   // iso-surfaces: gradients once per mesh, array and revision; values and colours per
   // frame (std140 arrays of vec4 (v, 0, 0, 0) and (r, g, b, opacity), count in the variant)
   const std::vector<IsoSurface> iso = sortedIsoSurfaces(scene.isoSurfaces);
-  const SceneVariant variant{nodeCount, int(iso.size()), scene.volume};
+  const SceneVariant variant{nodeCount, int(iso.size()), scene.volume, scene.camera.parallel};
   std::size_t gradientBytes = 0;
   if (!iso.empty()) {
     const DataKey key{mesh.id(), scene.array, mesh.arrays[scene.array].revision};
@@ -508,7 +510,6 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
                             glm::value_ptr(mv));
   glProgramUniformMatrix4fv(program.id(), program.uniform("uProjection"), 1, GL_FALSE,
                             glm::value_ptr(projection));
-  glProgramUniform1i(program.id(), program.uniform("uPerspective"), camera.parallel ? 0 : 1);
   glProgramUniform1f(program.id(), program.uniform("uNear"), float(camera.nearClip));
   glProgramUniform1f(program.id(), program.uniform("uFar"), float(camera.farClip));
   glProgramUniform2f(program.id(), program.uniform("uRayScale"), rayScale.x, rayScale.y);
