@@ -67,19 +67,23 @@ void printRow(std::ostream& os, const ModeResult& r) {
     return;
   }
   const std::string name = r.isReference ? "= reference" : r.mode;
+  // Cells the last frame drew (renderers that cull say so; "-" for the others).
+  const double drawnCells = counter(r.counters, "cells drawn");
+  char drawn[32] = "-";
+  if (drawnCells >= 0) std::snprintf(drawn, sizeof drawn, "%.0f", drawnCells);
   std::snprintf(buf, sizeof buf,
-                "  %-42s %10.1f %9.1f %9.1f %10.1f %10.3g %7.1f %9.3g %7.2f%% %8s %8.0f\n",
+                "  %-42s %10.1f %9.1f %9.1f %10.1f %10.3g %7.1f %9.3g %7.2f%% %8s %9s %8.0f\n",
                 name.c_str(), r.total.median * 1e3, r.total.min * 1e3, r.total.max * 1e3,
                 r.warmupSeconds * 1e3, r.error.rmse, r.error.psnr, r.error.maxAbs,
-                100 * r.error.fractionOver1_255, viol, r.peakRssMiB);
+                100 * r.error.fractionOver1_255, viol, drawn, r.peakRssMiB);
   os << buf;
 }
 
 void printHeader(std::ostream& os) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "  %-42s %10s %9s %9s %10s %10s %7s %9s %8s %8s %8s\n", "mode",
+  std::snprintf(buf, sizeof buf, "  %-42s %10s %9s %9s %10s %10s %7s %9s %8s %8s %9s %8s\n", "mode",
                 "median ms", "min ms", "max ms", "warm-up ms", "rmse", "psnr dB", "max abs",
-                ">1/255", "viol.", "rss MiB");
+                ">1/255", "viol.", "drawn", "rss MiB");
   os << buf;
 }
 
@@ -91,7 +95,7 @@ double countViolations(const std::string& sorterName, const Scene& scene) {
 
 // Runs `mode` for config.frames frames and compares the last with `reference`.
 ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& reference,
-                   const BenchConfig& config, const std::string& imageDir) {
+                   const BenchConfig& config, const std::string& imageDir, double orbit) {
   ModeResult r;
   r.mode = mode.name;
   r.renderer = mode.renderer;
@@ -105,10 +109,15 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
     std::map<std::string, std::vector<double>> phaseTimes;
     std::vector<std::string> phaseOrder;
     ImageRGBA last;
+    // BenchScene::orbit: frame f shows the turned view when an odd number of frames
+    // follow it, so the last frame has the scene's own view.
+    Scene turned = scene;
+    turned.camera.azimuth(orbit);
     for (int f = 0; f < frames; ++f) {
       FrameStats stats;
+      const Scene& shown = orbit != 0 && (frames - 1 - f) % 2 == 1 ? turned : scene;
       const auto t0 = Clock::now();
-      last = renderer->render(scene, stats);
+      last = renderer->render(shown, stats);
       const double wall = secondsSince(t0);
       r.counters = stats.counters;
       r.notes = stats.notes;
@@ -499,7 +508,11 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       writeImage(reference, (fs::path(imageDir) / "reference.png").string());
     }
 
-    printSceneLine(table, sr, std::to_string(config.frames) + " frames per mode (first = warm-up)");
+    char orbitText[64] = "";
+    if (bs.orbit != 0)
+      std::snprintf(orbitText, sizeof orbitText, ", views alternating %g deg apart", bs.orbit);
+    printSceneLine(table, sr, std::to_string(config.frames) + " frames per mode (first = warm-up)" +
+                                  orbitText);
     printHeader(table);
     printRow(table, refRow);
     table << std::flush;
@@ -512,7 +525,7 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       ++modeIndex;
       progress << "bench: " << tag << " mode " << modeIndex << "/" << modes.size() << " "
                << mode.name << "\n" << std::flush;
-      ModeResult r = runMode(mode, scene, reference, config, imageDir);
+      ModeResult r = runMode(mode, scene, reference, config, imageDir, bs.orbit);
       if (mode.renderer == "reference") r.isReference = false;  // the check row
       if (!r.sorter.empty() && r.status == "ok") {
         auto it = violationsBySorter.find(r.sorter);

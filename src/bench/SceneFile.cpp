@@ -80,7 +80,7 @@ const std::set<std::string>& knownKeys() {
       "azimuth",       "elevation",  "zoom",        "parallel",      "parallel_scale",
       "camera_position", "focal_point", "view_up",  "view_angle",    "clipping_range",
       "iso",           "light",      "volume",      "modes",         "series",
-      "prefetch",      "static_frames"};
+      "prefetch",      "static_frames", "orbit"};
   return keys;
 }
 
@@ -275,6 +275,10 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
     }
   } else if (key == "static_frames") {
     s.staticFrames = int(wholeNumber(w, key, v, 1000));
+  } else if (key == "orbit") {
+    s.orbit = number(w, key, v);
+    if (!(std::abs(s.orbit) <= 180))
+      throw Error(w.at(key) + ": expected degrees in [-180, 180], got " + v.dump());
   } else {
     throw Error(w.at(key) + ": unknown key; valid: " + joinNames(knownKeys()));
   }
@@ -344,6 +348,8 @@ std::vector<BenchScene> parseSceneFileText(const std::string& text, const std::s
         if (item.contains(k))  // in "defaults" it serves the playback scenes only
           throw Error(w.at(k) + ": only for a playback scene (one with series)");
     }
+    if (s.isPlayback() && item.contains("orbit"))
+      throw Error(w.at("orbit") + ": only for a static scene (one with mesh)");
     if (s.view.iso.volume == "off" && s.view.iso.iso.empty())
       throw Error(w.at("volume") + ": false draws nothing without iso-surfaces (key 'iso')");
     if (!names.insert(s.name).second) throw Error(w.at("name") + ": the name is used twice");

@@ -26,7 +26,13 @@
 //        "array" a glob over its arrays). The scene is then a playback scenario: every
 //        mode plays the series through play/Player.h once per prefetch depth;
 //   prefetch (series only): a depth or a list of depths, default [0, 2];
-//   static_frames (series only): frames for the static rate (Player::staticFrameSeconds), default 3.
+//   static_frames (series only): frames for the static rate (Player::staticFrameSeconds), default 3;
+//   orbit (mesh only): degrees of azimuth; the frames alternate between the scene's view and
+//        that view turned by `orbit`, ending on the scene's own (the one compared with the
+//        reference), so every frame sees a new view and sorts again, as while the user
+//        drags (the clipping range stays the scene's; VTK's reset leaves a wide margin,
+//        so keep the angle small). Default 0: every frame has the same view and reuses
+//        the last order.
 // Paths (mesh, series, q, and tf when it is not a shipped preset) are relative to the
 // scene file's folder; "${shared}" expands to the shared meshes folder. An unknown key, a
 // wrong type or a missing required key is an Error naming the file, the scene and the key.
@@ -46,6 +52,7 @@ struct BenchScene {
   std::string series;
   std::vector<std::size_t> prefetch{0, 2};
   int staticFrames = 3;
+  double orbit = 0;  // degrees of azimuth between consecutive frames (static scenes)
   bool isPlayback() const { return !series.empty(); }
 };
 

@@ -94,6 +94,34 @@ TEST(BenchRunTest, ReferenceAgainstItselfIsExactAndIsCached) {
   EXPECT_EQ(j["scenes"][0]["reference"]["cached"], true);
 }
 
+// "orbit": the frames alternate between two views and the last one is the scene's own, so
+// the last image equals the reference exactly for an even and an odd frame count.
+TEST(BenchRunTest, OrbitEndsOnTheScenesView) {
+  registerReference();
+  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-run-orbit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [24, 24], "azimuth": 30}, "scenes": [
+      {"name": "orbit", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "orbit": 40}]})";
+  const auto scenes = readSceneFile(sceneFile.string(), "");
+  for (int frames : {2, 3}) {
+    BenchConfig config;
+    config.frames = frames;
+    config.outDir = (dir / "out").string();
+    config.referenceOptions.threads = 2;
+    std::ostringstream table, progress;
+    const BenchReport report = runBench(scenes, benchModes("reference"), config, table, progress);
+    ASSERT_EQ(report.scenes.size(), 1u) << progress.str();
+    ASSERT_EQ(report.scenes[0].modes.size(), 2u);
+    const ModeResult& m = report.scenes[0].modes[1];
+    ASSERT_EQ(m.status, "ok");
+    EXPECT_EQ(m.timedFrames, frames - 1);
+    EXPECT_EQ(m.error.rmse, 0.0) << frames << " frames";
+    EXPECT_NE(table.str().find("views alternating 40 deg apart"), std::string::npos);
+  }
+}
+
 // Issue #6: an iso-surface scene gets a reference of its own (another cache key) that the
 // reference mode matches exactly; issue #8: a playback scene (a series of 3 steps as
 // arrays of one file) played with the reference renderer, with and without prefetch,

@@ -213,6 +213,20 @@ TEST(BenchSceneFileTest, IsoErrorsNameTheFileTheSceneAndTheKey) {
     EXPECT_NE(unknown.find(std::string(k) + ","), std::string::npos) << k;
 }
 
+// "orbit": degrees of azimuth between consecutive frames, for static scenes only.
+TEST(BenchSceneFileTest, ReadsOrbit) {
+  const auto scenes = parse(R"({"defaults": {"orbit": 5}, "scenes": [
+      {"name": "a", "mesh": "m.vtk"}, {"name": "b", "mesh": "m.vtk", "orbit": -12.5}]})");
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[0].orbit, 5.0);
+  EXPECT_EQ(scenes[1].orbit, -12.5);
+  EXPECT_EQ(parse(R"([{"name": "c", "mesh": "m.vtk"}])").at(0).orbit, 0.0);
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m", "orbit": 500}])"),
+            "scenes.json: scene 'a': key 'orbit': expected degrees in [-180, 180], got 500");
+  EXPECT_EQ(errorOf(R"([{"name": "a", "series": "s.pvd", "orbit": 5}])"),
+            "scenes.json: scene 'a': key 'orbit': only for a static scene (one with mesh)");
+}
+
 // Playback scenarios (issue #8): "series" instead of "mesh".
 TEST(BenchSceneFileTest, ReadsPlaybackScenes) {
   const auto scenes = parse(R"({"defaults": {"size": [32, 32], "prefetch": [0, 1, 4]}, "scenes": [
