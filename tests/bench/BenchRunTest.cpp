@@ -25,13 +25,19 @@ namespace {
 
 void registerReference() { registerBuiltinRenderers(); }  // idempotent
 
+// An empty folder PTVR_TEST_OUTPUT/name for one test's files.
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 }  // namespace
 
 TEST(BenchRunTest, ReferenceAgainstItselfIsExactAndIsCached) {
   registerReference();
-  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-run";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = freshDir("bench-run");
   const fs::path sceneFile = dir / "scenes.json";
   std::ofstream(sceneFile) << R"({"defaults": {"size": [32, 32]}, "scenes": [
       {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "azimuth": 30,
@@ -98,9 +104,7 @@ TEST(BenchRunTest, ReferenceAgainstItselfIsExactAndIsCached) {
 // the last image equals the reference exactly for an even and an odd frame count.
 TEST(BenchRunTest, OrbitEndsOnTheScenesView) {
   registerReference();
-  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-run-orbit";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = freshDir("bench-run-orbit");
   const fs::path sceneFile = dir / "scenes.json";
   std::ofstream(sceneFile) << R"({"defaults": {"size": [24, 24], "azimuth": 30}, "scenes": [
       {"name": "orbit", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "orbit": 40}]})";
@@ -129,9 +133,7 @@ TEST(BenchRunTest, OrbitEndsOnTheScenesView) {
 // the rates, in CSV and JSON.
 TEST(BenchRunTest, IsoAndPlaybackScenes) {
   registerReference();
-  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-run-play";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = freshDir("bench-run-play");
   const std::string post = std::string(PTVR_SOURCE_DIR) + "/meshes/post.vtk";
   {
     ReadOptions ro;

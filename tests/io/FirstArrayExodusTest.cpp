@@ -103,13 +103,8 @@ TEST(FirstArrayExodusTest, UnaskedNodeVariableIsNotRead) {
   ASSERT_TRUE(retypeToChar(path, "vals_nod_var2", why)) << why;
 
   EXPECT_ERROR_WITH(readMesh(path), "readExodus", "two_vars.ex2", "Could not read nodal result variable bad");
+  test::expectOnlyArray(test::readFirstArrayOnly(path), "good", {0.5f, 1.5f, 2.5f, 3.5f});
   ReadOptions o;
-  o.firstArrayOnly = true;
-  const TetMesh m = readMesh(path, o);
-  ASSERT_EQ(m.arrays.size(), 1u);
-  EXPECT_EQ(m.arrays[0].name, "good");
-  EXPECT_EQ(m.arrays[0].values, (std::vector<float>{0.5f, 1.5f, 2.5f, 3.5f}));
-  o.firstArrayOnly = false;
   o.arrays = {"bad"};
   EXPECT_ERROR_WITH(readMesh(path, o), "readExodus", "two_vars.ex2");
 }

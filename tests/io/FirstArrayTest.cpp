@@ -18,6 +18,8 @@ namespace {
 
 using test::scratchDir;
 using test::writeFile;
+using test::expectOnlyArray;
+using test::readFirstArrayOnly;
 
 bool hasNote(const TetMesh& mesh, const std::string& part) {
   for (const auto& n : mesh.readerNotes)
@@ -157,12 +159,7 @@ TEST(FirstArrayTest, InpSecondColumnIsNotParsed) {
       "2 1 1\ngood, x\nbad, y\n1 1 oops\n2 2 oops\n3 3 oops\n4 4 oops\n";
   const std::string path = writeFile(scratchDir() / "bad.inp", text);
   EXPECT_ERROR_WITH(readMesh(path), "bad.inp", "oops");
-  ReadOptions o;
-  o.firstArrayOnly = true;
-  const TetMesh m = readMesh(path, o);
-  ASSERT_EQ(m.arrays.size(), 1u);
-  EXPECT_EQ(m.arrays[0].name, "good");
-  EXPECT_EQ(m.arrays[0].values, (std::vector<float>{1, 2, 3, 4}));
+  expectOnlyArray(readFirstArrayOnly(path), "good", {1, 2, 3, 4});
 }
 
 // An inline ASCII .vtu of one tetrahedron with the given PointData body.
@@ -193,15 +190,12 @@ TEST(FirstArrayTest, VtuGarbageSecondArrayIsNotRead) {
   const std::string path = writeFile(scratchDir() / "garbage.vtu",
       tetVtu(dataArray("good", "0.5 1.5 2.5 3.5") + dataArray("bad", "1 2 garbage")));
   EXPECT_ERROR_WITH(readMesh(path), "garbage.vtu", "Cannot read point data array \"bad\"");
-  ReadOptions o;
-  o.firstArrayOnly = true;
-  const TetMesh m = readMesh(path, o);
-  ASSERT_EQ(m.arrays.size(), 1u);
-  EXPECT_EQ(m.arrays[0].name, "good");
-  EXPECT_EQ(m.arrays[0].values, (std::vector<float>{0.5f, 1.5f, 2.5f, 3.5f}));
+  const TetMesh m = readFirstArrayOnly(path);
+  expectOnlyArray(m, "good", {0.5f, 1.5f, 2.5f, 3.5f});
   EXPECT_TRUE(hasNote(m, "point arrays loaded: 1 of 2 ('good', the first; --array picks another)"))
       << allNotes(m);
   // Asking for it by name reads it, and fails as the full read does.
+  ReadOptions o;
   o.arrays = {"bad"};
   EXPECT_ERROR_WITH(readMesh(path, o), "garbage.vtu");
 }
@@ -211,11 +205,7 @@ TEST(FirstArrayTest, VtuBookkeepingFirstIsSkipped) {
   const std::string path = writeFile(scratchDir() / "bookkeeping.vtu",
       tetVtu(dataArray("vtkOriginalPointIds", "0 1 2 3") + dataArray("vel", "1 0 0 0 2 0 0 0 3 1 1 1", 3) +
              dataArray("bad", "garbage")));
-  const TetMesh m = [&] {
-    ReadOptions o;
-    o.firstArrayOnly = true;
-    return readMesh(path, o);
-  }();
+  const TetMesh m = readFirstArrayOnly(path);
   ASSERT_EQ(m.arrays.size(), 4u);  // vel, vel_X, vel_Y, vel_Z
   EXPECT_EQ(m.arrays[0].name, "vel");
   EXPECT_FLOAT_EQ(m.arrays[0].values[3], std::sqrt(3.0f));

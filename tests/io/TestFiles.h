@@ -6,10 +6,13 @@
 #include <fstream>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "../common/Scratch.h"
+#include "core/TetMesh.h"
+#include "io/MeshReader.h"
 
 namespace ptvr::test {
 
@@ -28,6 +31,21 @@ double timed(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// readMesh with ReadOptions::firstArrayOnly (no --array: only the array that is mapped).
+inline TetMesh readFirstArrayOnly(const std::string& path) {
+  ReadOptions o;
+  o.firstArrayOnly = true;
+  return readMesh(path, o);
+}
+
+// The mesh holds exactly one point array, `name`, with these values.
+inline void expectOnlyArray(const TetMesh& m, const std::string& name,
+                            const std::vector<float>& values) {
+  ASSERT_EQ(m.arrays.size(), 1u) << m.sourcePath;
+  EXPECT_EQ(m.arrays[0].name, name) << m.sourcePath;
+  EXPECT_EQ(m.arrays[0].values, values) << m.sourcePath;
 }
 
 }  // namespace ptvr::test
