@@ -52,7 +52,11 @@ uniform float uFar;
 #if HAPT_ISO_COUNT > 0
 uniform vec4 uIsoMaterial;  // ambient, diffuse, specular, shininess
 uniform vec4 uIsoLight;     // eye-space position, w = 1; w = 0: headlight
+#endif
+#if HAPT_ISO_NORMALS
 flat in vec3 gGradient[4];
+#endif
+#if HAPT_ISO_COUNT > 0
 flat in vec4 gFaceValue;
 flat in uint gConstantFaces;
 vec3 exactFront, exactBack;  // the exact segment's ends (eye space)
@@ -126,7 +130,13 @@ noperspective in vec3 gSegment;
 vec3 haptSegment() { return gExact != 0u ? haptExactSegment() : gSegment; }
 #endif
 
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_COUNT > 0 && !HAPT_ISO_NORMALS
+// Unlit (HAPT_ISO_UNLIT): colour·ambient, premultiplied; where the ray hits plays no role.
+vec4 haptIsoSurface(int i, float u) {
+  vec4 c = haptIsoColor(i);
+  return vec4(c.rgb * uIsoMaterial.x * c.a, c.a);
+}
+#elif HAPT_ISO_COUNT > 0
 #ifndef HAPT_EXACT
 noperspective in vec3 gGradientFront, gGradientBack;
 noperspective in vec2 gDepth;

@@ -59,7 +59,7 @@ layout(std430, binding = PTVR_BINDING_SSBO_TETS) readonly buffer Tets { uvec4 te
 #define HAPT_POSITION(i) positions[i].xyz
 #define HAPT_SCALAR(i) scalars[i]
 #endif
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
 layout(std430, binding = PTVR_BINDING_SSBO_GRADIENTS) readonly buffer Gradients { vec4 gradients[]; };
 #endif
 
@@ -98,16 +98,18 @@ flat out uint gExact;             // 1: the fragment clips its own ray (gPlane, 
 // under perspective (thickness is not linear in either space); --interp exact is.
 noperspective out vec3 gSegment;  // front scalar, back scalar, thickness
 #endif
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
 flat out vec3 gGradient[4];  // vertex gradient / plane_f(vertex f), eye space (exact path)
-flat out vec4 gFaceValue;      // the value of face f where its 3 vertices share it
-flat out uint gConstantFaces;  // bit f: face f's 3 vertex values are equal (exact path)
 #ifndef HAPT_EXACT
 noperspective out vec3 gGradientFront, gGradientBack;  // eye space, HAPT fan
 noperspective out vec2 gDepth;  // eye-space z of the segment's front and back, HAPT fan
 #endif
-vec3 cellGradient[4];  // the vertex gradients in eye space
+#endif
+vec3 cellGradient[4];  // the vertex gradients in eye space (zero when unlit)
 vec3 exactGradient[4];
+#if HAPT_ISO_COUNT > 0
+flat out vec4 gFaceValue;      // the value of face f where its 3 vertices share it
+flat out uint gConstantFaces;  // bit f: face f's 3 vertex values are equal (exact path)
 vec4 exactFaceValue;
 uint exactConstantFaces;
 #endif
@@ -118,8 +120,10 @@ vec4 cellScalar;
 void writeCellOutputs() {
   for (int f = 0; f < 4; ++f) gPlane[f] = cellPlane[f];
   gScalar = cellScalar;
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
   for (int f = 0; f < 4; ++f) gGradient[f] = exactGradient[f];
+#endif
+#if HAPT_ISO_COUNT > 0
   gFaceValue = exactFaceValue;
   gConstantFaces = exactConstantFaces;
 #endif
@@ -134,7 +138,7 @@ void emitOnRay(vec3 eye) {
 #ifndef HAPT_EXACT
   gExact = 1u;
   gSegment = vec3(0.0);
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
   gGradientFront = gGradientBack = vec3(0.0);
   gDepth = vec2(0.0);
 #endif
@@ -164,10 +168,12 @@ bool setExactCell(vec3 eye[4], float s[4]) {
   if (!(abs(det) > 1e-7 * scale * scale * scale)) return false;
   vec3 g = inverse(transpose(e)) * vec3(s[1] - s[0], s[2] - s[0], s[3] - s[0]);
   cellScalar = vec4(g, s[0] - dot(g, eye[0]));
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
   // plane_f(p) / plane_f(vertex f) is p's barycentric weight of vertex f (> 0: not flat)
   for (int f = 0; f < 4; ++f)
     exactGradient[f] = cellGradient[f] / (dot(cellPlane[f].xyz, eye[f]) + cellPlane[f].w);
+#endif
+#if HAPT_ISO_COUNT > 0
   // A face whose three vertices have one value carries it exactly (hapt.frag: the plane
   // equation would give it ± 1 ulp, differently in the two cells sharing the face).
   exactConstantFaces = 0u;
@@ -219,12 +225,14 @@ void fetchCell(out vec3 eye[4], out float s[4]) {
     eye[k] = (uModelView * vec4(HAPT_POSITION(t[k]), 1.0)).xyz;
     s[k] = HAPT_SCALAR(t[k]);
   }
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
   // The view is rigid, so a gradient turns with the rotation part only.
   for (int k = 0; k < 4; ++k) {
     cellGradient[k] = mat3(uModelView) * gradients[t[k]].xyz;
     exactGradient[k] = vec3(0.0);
   }
+#endif
+#if HAPT_ISO_COUNT > 0
   exactFaceValue = vec4(0.0);
   exactConstantFaces = 0u;
 #endif
@@ -304,7 +312,7 @@ void main() {
 }
 
 #else
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
 // The vertex gradients' linear interpolant at p (a point in or on the cell); the cell's
 // mean gradient when the cell is flat.
 vec3 gradientAt(vec3 eye[4], vec3 p) {
@@ -350,20 +358,20 @@ void main() {
   }
   HaptProjection r = haptClassify(eye, s, kPerspective);
   vec3 thick = vec3(r.frontScalar, r.backScalar, r.thickness);
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
   vec3 frontGradient = gradientAt(eye, r.front), backGradient = gradientAt(eye, r.back);
 #endif
   for (int i = 0; i < r.kind; ++i) {
     int a = r.tri[i].x, b = r.tri[i].y;
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
     setIsoVertex(frontGradient, backGradient, r.front.z, r.back.z);
 #endif
     emitVertex(r.front, thick);
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
     setIsoVertex(cellGradient[a], cellGradient[a], eye[a].z, eye[a].z);
 #endif
     emitVertex(eye[a], vec3(s[a], s[a], 0.0));
-#if HAPT_ISO_COUNT > 0
+#if HAPT_ISO_NORMALS
     setIsoVertex(cellGradient[b], cellGradient[b], eye[b].z, eye[b].z);
 #endif
     emitVertex(eye[b], vec3(s[b], s[b], 0.0));

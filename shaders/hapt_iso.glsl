@@ -6,6 +6,15 @@
 #define HAPT_ISO_COUNT 0
 #endif
 
+// HAPT_ISO_UNLIT: the light has neither a diffuse nor a specular term
+// (Light::needsNormals), so a surface shows colour·ambient whatever its normal; no
+// gradient is uploaded, fetched, interpolated or passed between the stages.
+#if HAPT_ISO_COUNT > 0 && !defined(HAPT_ISO_UNLIT)
+#define HAPT_ISO_NORMALS 1
+#else
+#define HAPT_ISO_NORMALS 0
+#endif
+
 #if HAPT_ISO_COUNT > 0
 // As in hapt_transfer.glsl: small tables are scanned with unrolled loops whose UBO reads
 // are uniform (a per-lane dynamic UBO index is slow on llvmpipe); larger ones are indexed.

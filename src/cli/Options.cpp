@@ -136,7 +136,8 @@ void addViewOptions(CLI::App& app, ViewOptions& view) {
       ->group(isog);
   app.add_option("--light", view.iso.light,
                  "Light for the iso-surfaces: headlight (at the camera) or x,y,z (world "
-                 "position), optionally :ambient,diffuse,specular,shininess")
+                 "position), optionally :ambient,diffuse,specular,shininess; or none (the "
+                 "surfaces' own colour, unshaded: no gradients are computed)")
       ->capture_default_str()->group(isog);
   app.add_option("--volume", view.iso.volume,
                  "on: the volume and the iso-surfaces; off: the iso-surfaces alone")

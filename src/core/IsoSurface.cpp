@@ -117,9 +117,18 @@ Light parseLight(const std::string& option, const std::string& text) {
   Light light;
   const auto parts = split(text, ':');
   if (parts.empty() || parts.size() > 2)
-    throw Error(option + ": '" + text + "': expected headlight or x,y,z, optionally followed by "
+    throw Error(option + ": '" + text + "': expected headlight, none or x,y,z, optionally followed by "
                 ":ambient,diffuse,specular,shininess");
   const std::string where = trim(parts[0]);
+  if (where == "none") {
+    if (parts.size() == 2)
+      throw Error(option + ": '" + text + "': none takes no material (it is ambient 1, diffuse 0, specular 0)");
+    light.headlight = true;
+    light.ambient = 1.0;
+    light.diffuse = 0.0;
+    light.specular = 0.0;
+    return light;
+  }
   if (where == "headlight") {
     light.headlight = true;
   } else {

@@ -38,6 +38,10 @@ struct Light {
   bool headlight = true;         // at the camera position, moving with it
   glm::dvec3 position{0.0};      // world coordinates, when not a headlight
   double ambient = 0.15, diffuse = 0.75, specular = 0.3, shininess = 40.0;
+  // False when there is neither a diffuse nor a specular term: a surface then shows
+  // colour·ambient whatever its normal, and no renderer computes or reads gradients
+  // (`--light none`; HAPT's HAPT_ISO_UNLIT variant).
+  bool needsNormals() const { return diffuse != 0 || specular != 0; }
 };
 
 // Parses `--iso` text: "v1[:colour[:opacity]],v2[:colour[:opacity]],…". A colour is a
@@ -46,7 +50,8 @@ struct Light {
 // order. Opacity defaults to 1. Throws Error naming `option` and the item at fault.
 std::vector<IsoSurface> parseIsoSurfaces(const std::string& option, const std::string& text);
 // Parses `--light`: "headlight", or "x,y,z" (a point light at that world position),
-// optionally followed by ":ambient,diffuse,specular,shininess".
+// optionally followed by ":ambient,diffuse,specular,shininess"; or "none": no lighting,
+// the surfaces show their own colour (ambient 1, diffuse 0, specular 0).
 Light parseLight(const std::string& option, const std::string& text);
 // The palette colour for the i-th surface given without a colour.
 glm::dvec3 isoPaletteColor(std::size_t i);

@@ -66,6 +66,7 @@ struct SceneVariant {
   int isoCount = 0;     // HAPT_ISO_COUNT; 0: no iso code at all
   bool volume = true;   // false: HAPT_NO_VOLUME
   bool parallel = false;  // HAPT_ORTHOGRAPHIC: parallel projection
+  bool unlit = false;     // HAPT_ISO_UNLIT: surfaces without normals (Light::needsNormals)
 };
 
 // The shader variant's name (the program cache key, and the note in FrameStats).
@@ -76,7 +77,8 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
   const bool preint = config.integration == HaptIntegration::Preint;
   return std::to_string(v.nodeCount) + (exact ? " exact" : " hapt") +
          (linear ? " linear" : table ? " table" : preint ? " preint" : " ppi") +
-         (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) : std::string()) +
+         (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) + (v.unlit ? " unlit" : "")
+                         : std::string()) +
          (v.volume ? "" : " no-volume") + (v.parallel ? " parallel" : " perspective") +
          (config.constantFragment ? " constant-fragment" : "") +
          (config.textureBuffers ? " texture-buffers" : "");
@@ -177,6 +179,7 @@ struct HaptRenderer::Gpu {
     if (variant.isoCount > 0) desc.defines.push_back("HAPT_ISO_COUNT " + std::to_string(variant.isoCount));
     if (!variant.volume) desc.defines.push_back("HAPT_NO_VOLUME");
     if (variant.parallel) desc.defines.push_back("HAPT_ORTHOGRAPHIC");
+    if (variant.unlit) desc.defines.push_back("HAPT_ISO_UNLIT");
     if (exact) desc.defines.push_back("HAPT_EXACT");
     if (linear) desc.defines.push_back("HAPT_INTEGRATE_LINEAR");
     if (table) desc.defines.push_back("HAPT_PSI_TABLE");
@@ -306,9 +309,11 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   // iso-surfaces: gradients once per mesh, array and revision; values and colours per
   // frame (std140 arrays of vec4 (v, 0, 0, 0) and (r, g, b, opacity), count in the variant)
   const std::vector<IsoSurface> iso = sortedIsoSurfaces(scene.isoSurfaces);
-  const SceneVariant variant{nodeCount, int(iso.size()), scene.volume, scene.camera.parallel};
+  const bool normals = !iso.empty() && scene.light.needsNormals();
+  const SceneVariant variant{nodeCount, int(iso.size()), scene.volume, scene.camera.parallel,
+                             !iso.empty() && !normals};
   std::size_t gradientBytes = 0;
-  if (!iso.empty()) {
+  if (normals) {
     const DataKey key{mesh.id(), scene.array, mesh.arrays[scene.array].revision};
     if (!gpu.gradients || gpu.gradientKey != key || gpu.gradientVertexCount != mesh.vertexCount()) {
       const std::vector<glm::vec3>& g = mesh.vertexGradients(scene.array);
@@ -326,6 +331,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       gpu.gradientKey = key;
       gpu.gradientVertexCount = mesh.vertexCount();
     }
+  }
+  if (!iso.empty()) {
     const std::size_t isoBytes = iso.size() * 2 * sizeof(glm::vec4);
     if (isoBytes > std::size_t(maxBlock))
       throw Error("HaptRenderer::render: --iso: " + std::to_string(iso.size()) +
@@ -522,7 +529,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboOrder, orderBuffer);
   glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboParams, gpu.transfer.id());
   if (!iso.empty()) {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboGradients, gpu.gradients.id());
+    if (normals)
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboGradients, gpu.gradients.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboIso, gpu.iso.id());
     const Light& light = scene.light;
     glProgramUniform4f(program.id(), program.uniform("uIsoMaterial"), float(light.ambient),

@@ -113,9 +113,11 @@ TetRayCaster::TetRayCaster(const TetMesh& mesh, std::size_t array, const Transfe
   std::stable_sort(surfaces_.begin(), surfaces_.end(),
                    [](const IsoSurface& a, const IsoSurface& b) { return a.value < b.value; });
   for (const auto& sf : surfaces_) isoValues_.push_back(sf.value);
-  const auto& g = mesh.vertexGradients(array);
-  gradients_.assign(g.begin(), g.end());
   light_ = iso.light;
+  if (light_.needsNormals()) {  // unlit surfaces are colour·ambient: no gradients
+    const auto& g = mesh.vertexGradients(array);
+    gradients_.assign(g.begin(), g.end());
+  }
   lightLocal_ = light_.position - mesh.origin;
 }
 
@@ -158,7 +160,8 @@ void TetRayCaster::crossSurfaces(const Tet& cell, const double bIn[4], const dou
     // The gradient interpolated at the hit: barycentric coordinates are affine along the
     // segment, so they are those of its ends mixed by u.
     glm::dvec3 gradient(0.0);
-    for (int k = 0; k < 4; ++k) gradient += ((1 - u) * bIn[k] + u * bOut[k]) * gradients_[cell[k]];
+    if (!gradients_.empty())
+      for (int k = 0; k < 4; ++k) gradient += ((1 - u) * bIn[k] + u * bOut[k]) * gradients_[cell[k]];
     // The eye is on the ray behind the hit (perspective: the camera position; parallel:
     // along −direction of projection), so toward the eye is −d either way.
     const glm::dvec3 toEye = -d;

@@ -846,11 +846,16 @@ private:
     std::cout << scene_.camera.toOptions() << " --size " << scene_.width << "," << scene_.height;
     if (!scene_.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene_.isoSurfaces) << "'";
     if (!scene_.volume) std::cout << " --volume off";
-    if (!scene_.light.headlight) {
-      const auto& p = scene_.light.position;
-      std::cout << std::setprecision(17) << " --light " << p.x << "," << p.y << "," << p.z << ":"
-                << scene_.light.ambient << "," << scene_.light.diffuse << "," << scene_.light.specular
-                << "," << scene_.light.shininess;
+    const Light& l = scene_.light;
+    const Light defaults;
+    if (!l.headlight || l.ambient != defaults.ambient || l.diffuse != defaults.diffuse ||
+        l.specular != defaults.specular || l.shininess != defaults.shininess) {
+      std::cout << std::setprecision(17) << " --light ";
+      if (l.headlight)
+        std::cout << "headlight";
+      else
+        std::cout << l.position.x << "," << l.position.y << "," << l.position.z;
+      std::cout << ":" << l.ambient << "," << l.diffuse << "," << l.specular << "," << l.shininess;
     }
     std::cout << std::endl;
   }

@@ -65,6 +65,25 @@ TEST(LightParse, HeadlightPointAndMaterial) {
   EXPECT_THROW(parseLight("--light", "headlight:1,2,3,-1"), Error);
 }
 
+// "none": the surfaces' own colour; no term needs a normal, so no gradients are needed.
+TEST(LightParse, NoneIsAmbientOnlyAndNeedsNoNormals) {
+  const Light none = parseLight("--light", "none");
+  EXPECT_DOUBLE_EQ(none.ambient, 1.0);
+  EXPECT_DOUBLE_EQ(none.diffuse, 0.0);
+  EXPECT_DOUBLE_EQ(none.specular, 0.0);
+  EXPECT_FALSE(none.needsNormals());
+  EXPECT_TRUE(Light{}.needsNormals());
+  EXPECT_FALSE(parseLight("--light", "1,2,3:0.4,0,0,8").needsNormals());
+  EXPECT_TRUE(parseLight("--light", "headlight:0.4,0,1e-30,8").needsNormals());
+  EXPECT_THROW(parseLight("--light", "none:1,0,0,1"), Error);
+  // With diffuse and specular 0 the shading ignores the normal: colour·ambient.
+  const IsoSurface iso{0.5, {0.2, 0.4, 0.8}, 0.5};
+  for (glm::dvec3 g : {glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, -3, 1)}) {
+    const glm::dvec4 c = shadeIsoSurface(iso, none, g, {0, 0, 1}, {1, 1, 1});
+    EXPECT_EQ(c, glm::dvec4(0.1, 0.2, 0.4, 0.5));
+  }
+}
+
 TEST(IsoCrossing, HalfOpenRule) {
   EXPECT_TRUE(isoCrossed(0, 1, 0.5));
   EXPECT_TRUE(isoCrossed(1, 0, 0.5));

@@ -29,6 +29,8 @@
 #include "image/ImageCompare.h"
 #include "image/ImageIO.h"
 #include "io/MeshReader.h"
+#include "../common/StatsChecks.h"
+#include "../common/TestScene.h"
 #include "reference/ReferenceRenderer.h"
 #include "sort/testing/SyntheticMeshes.h"
 
@@ -365,15 +367,7 @@ TEST_P(IsoSurfaceGLTest, RealMeshWithTwoSurfacesMatchesReference) {
   HaptPair gpu(GetParam());
   const TetMesh mesh = readMesh(std::string(PTVR_SOURCE_DIR) + "/meshes/post.vtk");
   for (bool parallel : {false, true}) {
-    Scene s;
-    s.mesh = &mesh;
-    s.width = s.height = 128;
-    s.camera = Camera::reset(mesh.bounds());
-    s.camera.azimuth(30);
-    s.camera.elevation(35);
-    s.camera.orthogonalizeViewUp();
-    s.camera.parallel = parallel;
-    s.camera.resetClippingRange(mesh.bounds());
+    Scene s = test::turnedScene(mesh, 128, 30, 35, parallel);
     s.tf = TransferFunction({{0.35, {0.2, 0.3, 1.0}, 0.02}, {1.0, {0.3, 1.0, 0.4}, 0.15},
                              {1.65, {1.0, 0.3, 0.1}, 0.4}},
                             1.0);
@@ -394,6 +388,46 @@ TEST_P(IsoSurfaceGLTest, RealMeshWithTwoSurfacesMatchesReference) {
       EXPECT_LT(a.maxAbs, 0.2) << modeName(mode);
       EXPECT_LE(a.fractionOver002, 1e-3) << modeName(mode);
       writeOnFailure(before, std::string(modeName(mode)) + (parallel ? "_ortho" : "_persp"), img, ref);
+    }
+  }
+}
+
+// (f) Unlit surfaces (--light none, or any light without diffuse and specular terms) take
+// the HAPT_ISO_UNLIT variant: no gradients are computed or uploaded, and the image is the
+// one the full shading gives with a specular term of 1e-30 (which keeps the normals), and
+// the reference's.
+TEST_P(IsoSurfaceGLTest, UnlitSurfacesNeedNoGradients) {
+  const TetMesh mesh = readMesh(std::string(PTVR_SOURCE_DIR) + "/meshes/post.vtk");
+  Scene s = test::turnedScene(mesh, 96, 30, 35);
+  s.tf = TransferFunction({{0.35, {0.2, 0.3, 1.0}, 0.02}, {1.65, {1.0, 0.3, 0.1}, 0.2}}, 1.0);
+  s.isoSurfaces = {{0.6, {0.3, 0.7, 1.0}, 0.45}, {1.1, {1.0, 0.8, 0.2}, 0.6}};
+  s.light = parseLight("--light", "none");
+  Scene lit = s;
+  lit.light.specular = 1e-30;
+  ASSERT_TRUE(lit.light.needsNormals());
+  const ImageRGBA ref = renderReference(s);
+  for (HaptInterpolation mode : {HaptInterpolation::Exact, HaptInterpolation::Hapt}) {
+    HaptRenderer renderer({.backend = GetParam(), .interpolation = mode});
+    FrameStats unlitStats, litStats;
+    const ImageRGBA unlit = renderer.render(s, unlitStats);
+    const ImageRGBA full = renderer.render(lit, litStats);
+    double maxDiff = 0, sum = 0;
+    for (std::size_t i = 0; i < unlit.pixels.size(); ++i) {
+      maxDiff = std::max(maxDiff, std::abs(double(unlit.pixels[i]) - double(full.pixels[i])));
+      sum += unlit.pixels[i];
+    }
+    const Agreement a = agreement(unlit, ref);
+    std::printf("unlit (%s, %s): max |unlit - lit with specular 1e-30| %.2e; against the "
+                "reference RMSE %.2e max abs %.2e\n",
+                GetParam().c_str(), modeName(mode), maxDiff, a.rmse, a.maxAbs);
+    EXPECT_GT(sum, 1.0);
+    EXPECT_LE(maxDiff, 1e-6) << modeName(mode);
+    EXPECT_EQ(test::counter(unlitStats, "gradient bytes uploaded"), 0.0);
+    EXPECT_GT(test::counter(litStats, "gradient bytes uploaded"), 0.0);
+    EXPECT_TRUE(test::hasNote(unlitStats, " iso 2 unlit"));
+    if (mode == HaptInterpolation::Exact) {
+      EXPECT_LT(a.rmse, 1.5e-3);
+      EXPECT_LT(a.maxAbs, 0.2);
     }
   }
 }
