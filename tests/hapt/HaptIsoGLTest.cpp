@@ -25,10 +25,13 @@
 #include "gl/Handles.h"
 #include "gl/Program.h"
 #include "hapt/HaptRenderer.h"
+#include "../common/StatsChecks.h"
 #include "sort/testing/SyntheticMeshes.h"
 
 namespace ptvr {
 namespace {
+
+using test::counter;
 
 // --- the GLSL mirror ---------------------------------------------------------------------
 
@@ -271,12 +274,6 @@ TetMesh quadraticBlock() {
   return m;
 }
 
-double counter(const FrameStats& stats, const std::string& name) {
-  for (const auto& [key, value] : stats.counters)
-    if (key == name) return value;
-  ADD_FAILURE() << "no counter '" << name << "'";
-  return -1;
-}
 
 const char* modeName(HaptInterpolation m) { return m == HaptInterpolation::Exact ? "exact" : "hapt"; }
 

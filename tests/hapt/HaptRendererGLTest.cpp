@@ -10,12 +10,17 @@
 
 #include "gl/Context.h"
 #include "hapt/HaptRenderer.h"
+#include "../common/StatsChecks.h"
+#include "../common/TestScene.h"
 #include "sort/testing/SyntheticMeshes.h"
 #include "reference/ReferenceRenderer.h"
 #include "sort/SorterRegistry.h"
 
 namespace ptvr {
 namespace {
+
+using test::counter;
+using test::hasNote;
 
 struct Plane {
   glm::dvec3 n;
@@ -102,16 +107,8 @@ Errors compare(const ImageRGBA& img, const Scene& scene, const std::vector<Plane
 }
 
 Scene makeScene(const TetMesh& mesh, bool parallel, double tau, glm::dvec3 colour) {
-  Scene s;
-  s.mesh = &mesh;
-  s.camera = Camera::reset(mesh.bounds());
-  s.camera.azimuth(30);
-  s.camera.elevation(20);
-  s.camera.orthogonalizeViewUp();
-  s.camera.parallel = parallel;
-  s.camera.resetClippingRange(mesh.bounds());
+  Scene s = test::turnedScene(mesh, 96, 30, 20, parallel);
   s.tf = TransferFunction({{-10, colour, tau}, {10, colour, tau}}, 1.0);
-  s.width = s.height = 96;
   return s;
 }
 
@@ -284,18 +281,6 @@ TEST_P(HaptRendererGLTest, UnknownSorterListsValidNames) {
   }
 }
 
-double counter(const FrameStats& stats, const std::string& name) {
-  for (const auto& [n, v] : stats.counters)
-    if (n == name) return v;
-  ADD_FAILURE() << "no counter '" << name << "'";
-  return -1;
-}
-
-bool hasNote(const FrameStats& stats, const std::string& text) {
-  for (const auto& n : stats.notes)
-    if (n.find(text) != std::string::npos) return true;
-  return false;
-}
 
 // bitonic's order stays on the GPU and the draw reads it there; std's is uploaded. Both
 // sort the same centroid keys, which are well apart in this view (bitonic's are float,
@@ -419,18 +404,11 @@ TEST_P(HaptRendererGLTest, MpvoncOrderIsUnchangedByCulling) {
     a.values.push_back(s);
   }
   mesh.arrays = {a};
-  Scene scene;
-  scene.mesh = &mesh;
-  scene.camera = Camera::reset(mesh.bounds());
-  scene.camera.azimuth(55);
-  scene.camera.elevation(-15);
-  scene.camera.orthogonalizeViewUp();
-  scene.camera.resetClippingRange(mesh.bounds());
+  Scene scene = test::turnedScene(mesh, 96, 55, -15);
   // Zero opacity below 0.5 (cells whose four values are 0 are culled), red at 0.6, blue at 0.9.
   scene.tf = TransferFunction({{0.0, {1, 0, 0}, 0.0}, {0.5, {1, 0, 0}, 0.0}, {0.5, {1, 0, 0}, 6.0},
                                {0.6, {1, 0, 0}, 6.0}, {0.9, {0, 0, 1}, 6.0}, {1.0, {0, 0, 1}, 6.0}},
                               1.0);
-  scene.width = scene.height = 96;
   FrameStats on, off;
   const ImageRGBA culled =
       HaptRenderer({.backend = GetParam(), .sorter = "mpvonc", .cull = true}).render(scene, on);

@@ -16,9 +16,12 @@
 #include "io/MeshInfo.h"
 #include "io/MeshReader.h"
 #include "TestFiles.h"
+#include "../common/StatsChecks.h"
 
 namespace ptvr {
 namespace {
+
+using test::hasNote;
 
 namespace fs = std::filesystem;
 using test::scratchDir;
@@ -193,10 +196,6 @@ std::vector<Quirk> quirkCases() {
   };
 }
 
-bool hasNote(const TetMesh& mesh, const std::string& part) {
-  return std::any_of(mesh.readerNotes.begin(), mesh.readerNotes.end(),
-                     [&](const std::string& n) { return n.find(part) != std::string::npos; });
-}
 
 std::string notes(const TetMesh& mesh) {
   std::string s;

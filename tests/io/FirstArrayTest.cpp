@@ -12,26 +12,19 @@
 #include "io/MeshReader.h"
 #include "io/MeshWriter.h"
 #include "TestFiles.h"
+#include "../common/StatsChecks.h"
 
 namespace ptvr {
 namespace {
+
+using test::allNotes;
+using test::hasNote;
 
 using test::scratchDir;
 using test::writeFile;
 using test::expectOnlyArray;
 using test::readFirstArrayOnly;
 
-bool hasNote(const TetMesh& mesh, const std::string& part) {
-  for (const auto& n : mesh.readerNotes)
-    if (n.find(part) != std::string::npos) return true;
-  return false;
-}
-
-std::string allNotes(const TetMesh& mesh) {
-  std::string s;
-  for (const auto& n : mesh.readerNotes) s += "\n  " + n;
-  return s;
-}
 
 // Reads `path` twice, with every array and with firstArrayOnly; arrays[0] must agree
 // in name and in every bit, as must the mesh it lives on. Returns the first-only mesh.

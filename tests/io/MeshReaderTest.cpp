@@ -13,9 +13,12 @@
 #include "core/Error.h"
 #include "io/MeshInfo.h"
 #include "TestFiles.h"
+#include "../common/StatsChecks.h"
 
 namespace ptvr {
 namespace {
+
+using test::hasNote;
 
 using test::scratchDir;
 using test::timed;
@@ -33,10 +36,6 @@ std::vector<std::string> names(const TetMesh& mesh) {
   return out;
 }
 
-bool hasNote(const TetMesh& mesh, const std::string& part) {
-  return std::any_of(mesh.readerNotes.begin(), mesh.readerNotes.end(),
-                     [&](const std::string& n) { return n.find(part) != std::string::npos; });
-}
 
 // Loads once and prints the time: the figures quoted in reports come from here.
 TetMesh loadTimed(const std::string& path, const ReadOptions& options, const char* label) {

@@ -4,6 +4,8 @@
 // behind it. Tolerances are per channel on premultiplied RGBA; the scalars are stored as
 // float, which moves the plane by ~1e-7 and tilts the gradient by as little.
 #include "reference/ReferenceRenderer.h"
+#include "../common/StatsChecks.h"
+#include "../common/TestScene.h"
 
 #include <algorithm>
 #include <array>
@@ -20,6 +22,8 @@
 
 namespace ptvr {
 namespace {
+
+using test::counter;
 
 using reference::test::clipRay;
 using reference::test::cubeGridMesh;
@@ -45,12 +49,6 @@ ImageRGBA render(const Scene& s, FrameStats* statsOut = nullptr) {
   return img;
 }
 
-double counter(const FrameStats& stats, const std::string& name) {
-  for (const auto& [n, v] : stats.counters)
-    if (n == name) return v;
-  ADD_FAILURE() << "no counter " << name;
-  return -1;
-}
 
 Scene tetScene(const TetMesh& mesh, bool parallel) {
   Scene s;
@@ -297,14 +295,7 @@ TEST(ReferenceIsoTest, CurvedSurfaceShadingMatchesBruteForce) {
   const TetMesh mesh = cubeGridMesh({3, 3, 3}, {-1.5, -1.5, -1.5}, 1.0, [](int, int, int) { return true; },
                                     [&](const glm::dvec3& p) { return glm::dot(p - centre, p - centre); });
   const IsoSurface iso{1.1, {0.8, 0.7, 0.3}, 1.0};
-  Scene s;
-  s.mesh = &mesh;
-  s.width = s.height = 32;
-  s.camera = Camera::reset(mesh.bounds());
-  s.camera.azimuth(35);
-  s.camera.elevation(25);
-  s.camera.orthogonalizeViewUp();
-  s.camera.resetClippingRange(mesh.bounds());
+  Scene s = test::turnedScene(mesh, 32, 35, 25);
   s.volume = false;
   s.isoSurfaces = {iso};
   s.light.headlight = false;
