@@ -33,8 +33,9 @@ std::string programLog(GLuint program) {
   return log;
 }
 
-GLShader compile(GLenum type, const std::string& file, const std::vector<std::string>& defines) {
-  ShaderText src = preprocessShader(file, defines);
+GLShader compile(GLenum type, const std::string& file, const std::vector<std::string>& defines,
+                 const ShaderFileReader& reader) {
+  ShaderText src = reader ? preprocessShader(file, defines, reader) : preprocessShader(file, defines);
   GLShader shader = GLShader::create(type);
   const char* text = src.text.c_str();
   const GLint length = GLint(src.text.size());
@@ -77,7 +78,7 @@ Program Program::build(const ProgramDesc& desc) {
   p.name_ = files + " " + describeVariant(desc.defines);
   std::vector<GLShader> shaders;
   for (const auto& [type, file] : stages)
-    if (!file->empty()) shaders.push_back(compile(type, *file, desc.defines));
+    if (!file->empty()) shaders.push_back(compile(type, *file, desc.defines, desc.reader));
 
   p.program_ = GLProgram::create();
   for (const auto& s : shaders) glAttachShader(p.program_.id(), s.id());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gl/Handles.h"
+#include "gl/ShaderSource.h"
 
 namespace ptvr {
 
@@ -20,6 +21,9 @@ struct ProgramDesc {
   std::string vertex{}, geometry{}, fragment{}, compute{};
   std::vector<std::string> defines{};  // "NAME", "NAME VALUE" or "#define ..."
   std::string label{};                 // debug label; default: the file names
+  // Where the files (and their #includes) come from; empty: defaultShaderFileReader().
+  // Tests serve a shader written in the test source this way.
+  ShaderFileReader reader{};
 };
 
 class Program {

@@ -19,9 +19,9 @@
 #include <glm/vec4.hpp>
 
 #include "../gl/GLTestFixture.h"
+#include "../gl/VertexKernel.h"
 #include "core/VertexGradients.h"
 #include "gl/Bindings.h"
-#include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
 #include "hapt/HaptRenderer.h"
@@ -78,22 +78,7 @@ TEST_P(HaptIsoShadeGLTest, ShadingAndCrossingMatchCpp) {
   }
   Program p = Program::build({.vertex = "iso_shade_test.vert"});
   p.use();
-  GLBuffer input = GLBuffer::create(), output = GLBuffer::create();
-  glNamedBufferStorage(input.id(), GLsizeiptr(in.size() * sizeof(glm::vec4)), in.data(), 0);
-  const std::size_t outBytes = cases.size() * 2 * sizeof(glm::vec4);
-  glNamedBufferStorage(output.id(), GLsizeiptr(outBytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScratch, input.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboKeys, output.id());
-  FloatFramebuffer fbo(1, 1);  // headless contexts have no default framebuffer
-  fbo.bind();
-  GLVertexArray vao = GLVertexArray::create();
-  glBindVertexArray(vao.id());
-  glEnable(GL_RASTERIZER_DISCARD);
-  glDrawArrays(GL_POINTS, 0, GLsizei(cases.size()));
-  glDisable(GL_RASTERIZER_DISCARD);
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  std::vector<glm::vec4> r(cases.size() * 2);
-  glGetNamedBufferSubData(output.id(), 0, GLsizeiptr(outBytes), r.data());
+  const std::vector<glm::vec4> r = test::runVertexKernel(in, cases.size(), 2);
 
   double worst = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {

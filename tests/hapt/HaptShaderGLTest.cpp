@@ -11,8 +11,8 @@
 #include <glm/vec4.hpp>
 
 #include "../gl/GLTestFixture.h"
+#include "../gl/VertexKernel.h"
 #include "gl/Bindings.h"
-#include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
 #include "hapt/PartialPreintegration.h"
@@ -30,24 +30,7 @@ protected:
     Program p = Program::build({.vertex = "hapt_test.vert", .defines = {variant}});
     p.use();
     glProgramUniform1i(p.id(), p.uniform("uPerspective"), perspective ? 1 : 0);
-    GLBuffer in = GLBuffer::create(), out = GLBuffer::create();
-    glNamedBufferStorage(in.id(), GLsizeiptr(inputs.size() * sizeof(In)), inputs.data(), 0);
-    const std::size_t outBytes = items * outputsPerItem * sizeof(glm::vec4);
-    glNamedBufferStorage(out.id(), GLsizeiptr(outBytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScratch, in.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboKeys, out.id());
-    // headless contexts have no default framebuffer: draw calls need one bound
-    FloatFramebuffer fbo(1, 1);
-    fbo.bind();
-    GLVertexArray vao = GLVertexArray::create();
-    glBindVertexArray(vao.id());
-    glEnable(GL_RASTERIZER_DISCARD);
-    glDrawArrays(GL_POINTS, 0, GLsizei(items));
-    glDisable(GL_RASTERIZER_DISCARD);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<glm::vec4> result(items * outputsPerItem);
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(outBytes), result.data());
-    return result;
+    return test::runVertexKernel(inputs, items, outputsPerItem);
   }
 };
 

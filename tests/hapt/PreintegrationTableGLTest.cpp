@@ -16,11 +16,10 @@
 #include <glm/vec4.hpp>
 
 #include "../gl/GLTestFixture.h"
-#include "core/Error.h"
+#include "../gl/VertexKernel.h"
 #include "gl/Bindings.h"
-#include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
-#include "gl/ShaderSource.h"
+#include "gl/Program.h"
 #include "hapt/PreintegrationTable.h"
 #include "hapt/SegmentIntegration.h"
 
@@ -50,31 +49,9 @@ const char* axisDefine(ppi::LengthAxis axis) {
   return "";
 }
 
-GLProgram buildTestProgram(ppi::LengthAxis axis) {
-  const ShaderFileReader fallback = defaultShaderFileReader();
-  const ShaderFileReader read = [&](const std::string& name) -> std::optional<std::string> {
-    if (name == kTestShaderName) return std::string(kTestShader);
-    return fallback(name);
-  };
-  const ShaderText src = preprocessShader(kTestShaderName, {axisDefine(axis)}, read);
-  GLShader shader = GLShader::create(GL_VERTEX_SHADER);
-  const char* text = src.text.c_str();
-  const GLint length = GLint(src.text.size());
-  glShaderSource(shader.id(), 1, &text, &length);
-  glCompileShader(shader.id());
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader.id(), sizeof log, nullptr, log);
-    throw Error(std::string("PreintegrationTableGLTest: compiling ") + kTestShaderName + ": " + log);
-  }
-  GLProgram program = GLProgram::create();
-  glAttachShader(program.id(), shader.id());
-  glLinkProgram(program.id());
-  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-  if (!ok) throw Error(std::string("PreintegrationTableGLTest: linking ") + kTestShaderName);
-  return program;
+Program buildTestProgram(ppi::LengthAxis axis) {
+  return Program::build({.vertex = kTestShaderName, .defines = {axisDefine(axis)},
+                         .reader = test::inlineShaderReader(kTestShaderName, kTestShader)});
 }
 
 // The table as the renderer would upload it: one level, linear filtering, clamp to edge.
@@ -94,30 +71,14 @@ class PreintegrationTableGLTest : public BackendGLTest {
 protected:
   std::vector<glm::vec4> run(const ppi::PreintegrationTable& t, GLenum internalFormat,
                              const std::vector<glm::vec4>& inputs) {
-    GLProgram program = buildTestProgram(t.lengthAxis());
-    glUseProgram(program.id());
+    Program program = buildTestProgram(t.lengthAxis());
+    program.use();
     const glm::vec4 axes = t.shaderAxes();
-    glProgramUniform4f(program.id(), glGetUniformLocation(program.id(), "uPreintAxes"), axes.x,
-                       axes.y, axes.z, axes.w);
+    glProgramUniform4f(program.id(), program.uniform("uPreintAxes"), axes.x, axes.y, axes.z,
+                       axes.w);
     GLTexture tex = uploadTable(t, internalFormat);
     glBindTextureUnit(binding::texPreint, tex.id());
-    GLBuffer in = GLBuffer::create(), out = GLBuffer::create();
-    glNamedBufferStorage(in.id(), GLsizeiptr(inputs.size() * sizeof(glm::vec4)), inputs.data(), 0);
-    const GLsizeiptr outBytes = GLsizeiptr(inputs.size() * sizeof(glm::vec4));
-    glNamedBufferStorage(out.id(), outBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScratch, in.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboKeys, out.id());
-    FloatFramebuffer fbo(1, 1);  // headless contexts have no default framebuffer
-    fbo.bind();
-    GLVertexArray vao = GLVertexArray::create();
-    glBindVertexArray(vao.id());
-    glEnable(GL_RASTERIZER_DISCARD);
-    glDrawArrays(GL_POINTS, 0, GLsizei(inputs.size()));
-    glDisable(GL_RASTERIZER_DISCARD);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<glm::vec4> result(inputs.size());
-    glGetNamedBufferSubData(out.id(), 0, outBytes, result.data());
-    return result;
+    return test::runVertexKernel(inputs, inputs.size());
   }
 };
 

@@ -15,11 +15,10 @@
 #include <glm/vec4.hpp>
 
 #include "../gl/GLTestFixture.h"
-#include "core/Error.h"
+#include "../gl/VertexKernel.h"
 #include "gl/Bindings.h"
-#include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
-#include "gl/ShaderSource.h"
+#include "gl/Program.h"
 #include "hapt/PartialPreintegration.h"
 #include "stability/PsiCases.h"
 
@@ -49,36 +48,12 @@ void main() {
 }
 )";
 
-GLProgram buildTestProgram(bool table, bool segment = false) {
-  const ShaderFileReader base = defaultShaderFileReader();
-  const ShaderFileReader reader = [&](const std::string& name) -> std::optional<std::string> {
-    if (name == "stability_psi.vert") return std::string(kTestShader);
-    return base(name);
-  };
+Program buildTestProgram(bool table, bool segment = false) {
   std::vector<std::string> defines;
   if (table) defines.push_back("HAPT_PSI_TABLE");
   if (segment) defines.push_back("STABILITY_SEGMENT");
-  const ShaderText text = preprocessShader("stability_psi.vert", defines, reader);
-  GLShader vs = GLShader::create(GL_VERTEX_SHADER);
-  const char* src = text.text.c_str();
-  glShaderSource(vs.id(), 1, &src, nullptr);
-  glCompileShader(vs.id());
-  GLint ok = 0;
-  glGetShaderiv(vs.id(), GL_COMPILE_STATUS, &ok);
-  char log[4096] = {0};
-  if (!ok) {
-    glGetShaderInfoLog(vs.id(), sizeof log, nullptr, log);
-    throw Error(std::string("stability_psi.vert: compile failed: ") + log);
-  }
-  GLProgram p = GLProgram::create();
-  glAttachShader(p.id(), vs.id());
-  glLinkProgram(p.id());
-  glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glGetProgramInfoLog(p.id(), sizeof log, nullptr, log);
-    throw Error(std::string("stability_psi.vert: link failed: ") + log);
-  }
-  return p;
+  return Program::build({.vertex = "stability_psi.vert", .defines = defines,
+                         .reader = test::inlineShaderReader("stability_psi.vert", kTestShader)});
 }
 
 // The reference per case and pair, at the float-rounded inputs, computed once for both
@@ -100,14 +75,8 @@ class PsiShaderGLTest : public BackendGLTest {
 protected:
   // (Ψ, ζ) per input, from the GLSL.
   std::vector<glm::vec4> run(bool table, const std::vector<glm::vec2>& ab, bool segment = false) {
-    GLProgram p = buildTestProgram(table, segment);
-    glUseProgram(p.id());
-    GLBuffer in = GLBuffer::create(), out = GLBuffer::create();
-    glNamedBufferStorage(in.id(), GLsizeiptr(ab.size() * sizeof(glm::vec2)), ab.data(), 0);
-    const std::size_t outBytes = ab.size() * sizeof(glm::vec4);
-    glNamedBufferStorage(out.id(), GLsizeiptr(outBytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboScratch, in.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboKeys, out.id());
+    Program p = buildTestProgram(table, segment);
+    p.use();
     GLTexture tex;
     if (table) {  // as HaptRenderer uploads it
       const ppi::PsiTable t(512);
@@ -120,17 +89,7 @@ protected:
       glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
       glBindTextureUnit(binding::texPsi, tex.id());
     }
-    FloatFramebuffer fbo(1, 1);  // headless contexts have no default framebuffer
-    fbo.bind();
-    GLVertexArray vao = GLVertexArray::create();
-    glBindVertexArray(vao.id());
-    glEnable(GL_RASTERIZER_DISCARD);
-    glDrawArrays(GL_POINTS, 0, GLsizei(ab.size()));
-    glDisable(GL_RASTERIZER_DISCARD);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<glm::vec4> result(ab.size());
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(outBytes), result.data());
-    return result;
+    return test::runVertexKernel(ab, ab.size());
   }
   void closedForm();
   void table();
