@@ -5,8 +5,8 @@
 # whose topology changes at step 2.
 # Inputs: PTVR, MAKE_SERIES, SOURCE_DIR, OUT_DIR, MESH.
 #
-# Tolerance: as view_vs_render.cmake (same renderer, same size, a camera through %.17g:
-# one 8-bit step on at most 0.1% of the pixels). The transfer function is fixed to the
+# Tolerance: ptvr_expect_render_matches (render_checks.cmake: same renderer, same size, a
+# camera through %.17g: one 8-bit step on at most 0.1% of the pixels). The transfer function is fixed to the
 # series' range [0,1] on both sides (--scalar-range), so that the step's own range, which
 # `render` would fit a preset to, plays no part.
 set(dir "${OUT_DIR}/series")
@@ -39,6 +39,7 @@ quit
 ")
 
 include("${CMAKE_CURRENT_LIST_DIR}/window_launcher.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/render_checks.cmake")
 if(NOT DEFINED launcher)
   return()
 endif()
@@ -54,11 +55,7 @@ endif()
 if(NOT err MATCHES "step 2, io wait [0-9.]+ ms, decode [0-9.]+ ms")
   message(FATAL_ERROR "--stats printed no per-frame io wait / decode for the series")
 endif()
-string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
-if(camera STREQUAL "")
-  message(FATAL_ERROR "camera-out printed no --camera-position line")
-endif()
-separate_arguments(camera_args UNIX_COMMAND "${camera}")
+ptvr_camera_args("${out}" camera_args)
 
 # The steps must differ, or the comparisons below would not show that the viewer moved.
 execute_process(COMMAND "${PTVR}" compare "${dir}/view_step1.png" "${dir}/view_step2.png"
@@ -67,23 +64,8 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "steps 1 and 2 look the same: the series does not test stepping")
 endif()
 foreach(k 2 1 3)
-  set(shot "${dir}/view_step${k}.png")
-  set(rendered "${dir}/render_step${k}.png")
-  if(NOT EXISTS "${shot}")
-    message(FATAL_ERROR "ptvr view did not write ${shot}")
-  endif()
-  execute_process(COMMAND "${PTVR}" render "${dir}/steps/run_000${k}.vtu" ${common} ${camera_args}
-    -o "${rendered}" WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "ptvr render of step ${k} failed (${rc}):\n${err}")
-  endif()
-  execute_process(COMMAND "${PTVR}" compare "${shot}" "${rendered}"
-    --max-abs 0.004 --rmse 0.0005 --max-fraction 0.001 --diff "${dir}/diff_step${k}.png"
-    RESULT_VARIABLE rc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
-  message("step ${k}: ${cout}${cerr}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "the viewer's screenshot of step ${k} differs from ptvr render of its file")
-  endif()
+  ptvr_expect_render_matches("${dir}/view_step${k}.png" "${dir}/diff_step${k}.png" "step ${k}"
+    "${dir}/steps/run_000${k}.vtu" ${common} ${camera_args} -o "${dir}/render_step${k}.png")
 endforeach()
 
 # A topology change (steps 2.. drop cells): the viewer builds a new mesh for step 3 and
@@ -115,20 +97,9 @@ endif()
 if(NOT err MATCHES "step 3: topology changed .*step 0: topology changed")
   message(FATAL_ERROR "the viewer did not report the two topology changes")
 endif()
-string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
-separate_arguments(camera_args UNIX_COMMAND "${camera}")
+ptvr_camera_args("${out}" camera_args)
 foreach(k 3 0)
-  set(rendered "${dir}/topo_render_step${k}.png")
-  execute_process(COMMAND "${PTVR}" render "${dir}/topo/run_000${k}.vtu" ${common} ${camera_args}
-    -o "${rendered}" WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "ptvr render of step ${k} (topology series) failed (${rc}):\n${err}")
-  endif()
-  execute_process(COMMAND "${PTVR}" compare "${dir}/topo_step${k}.png" "${rendered}"
-    --max-abs 0.004 --rmse 0.0005 --max-fraction 0.001 --diff "${dir}/topo_diff_step${k}.png"
-    RESULT_VARIABLE rc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
-  message("topology series, step ${k}: ${cout}${cerr}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "the viewer's screenshot of step ${k} (after a topology change) differs from ptvr render of its file")
-  endif()
+  ptvr_expect_render_matches("${dir}/topo_step${k}.png" "${dir}/topo_diff_step${k}.png"
+    "step ${k} after a topology change" "${dir}/topo/run_000${k}.vtu" ${common} ${camera_args}
+    -o "${dir}/topo_render_step${k}.png")
 endforeach()

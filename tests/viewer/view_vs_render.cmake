@@ -6,10 +6,7 @@
 # renders that camera headless and compares.
 # Inputs: PTVR, SOURCE_DIR, OUT_DIR, MESH.
 #
-# Tolerance: both images come from the same renderer, at the same size, with a camera
-# that round-trips through %.17g, written by the same PNG writer: they should agree bit
-# for bit. The limit allows one 8-bit step (1/255) on at most 0.1% of the pixels, for a
-# camera basis that orthogonalizeViewUp() may re-round in the last bit on the way back in.
+# Tolerance: see ptvr_expect_render_matches in render_checks.cmake.
 file(MAKE_DIRECTORY "${OUT_DIR}")
 set(shot "${OUT_DIR}/view_screenshot.png")
 set(window "${OUT_DIR}/view_window.png")
@@ -32,6 +29,7 @@ quit
 ")
 
 include("${CMAKE_CURRENT_LIST_DIR}/window_launcher.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/render_checks.cmake")
 if(NOT DEFINED launcher)
   return()
 endif()
@@ -50,21 +48,6 @@ foreach(f "${shot}" "${window}")
 endforeach()
 
 # camera-out's line: the camera (and --size) as CLI options.
-string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
-if(camera STREQUAL "")
-  message(FATAL_ERROR "camera-out printed no --camera-position line")
-endif()
-separate_arguments(camera_args UNIX_COMMAND "${camera}")
-execute_process(COMMAND "${PTVR}" render "${MESH}" --tf viridis --background 0.1,0.1,0.15
-  ${camera_args} -o "${rendered}"
-  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "ptvr render ${camera_args} failed (${rc}):\n${err}")
-endif()
-execute_process(COMMAND "${PTVR}" compare "${shot}" "${rendered}"
-  --max-abs 0.004 --rmse 0.0005 --max-fraction 0.001 --diff "${OUT_DIR}/view_diff.png"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("${out}${err}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the viewer's screenshot differs from ptvr render of the same view")
-endif()
+ptvr_camera_args("${out}" camera_args)
+ptvr_expect_render_matches("${shot}" "${OUT_DIR}/view_diff.png" "the same view"
+  "${MESH}" --tf viridis --background 0.1,0.1,0.15 ${camera_args} -o "${rendered}")
