@@ -42,6 +42,16 @@ std::string fileName(std::string mode) {
   return mode;
 }
 
+// 16 hex digits of the float pixels' FNV-1a hash: equal images, equal hashes.
+std::string imageHash(const ImageRGBA& image) {
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(std::string_view(
+                    reinterpret_cast<const char*>(image.pixels.data()),
+                    image.pixels.size() * sizeof(float)))));
+  return hash;
+}
+
 double counter(const std::vector<std::pair<std::string, double>>& counters, const std::string& n) {
   for (const auto& [k, v] : counters)
     if (k == n) return v;
@@ -139,12 +149,7 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
     r.total = summarize(totals);
     for (const auto& name : phaseOrder) r.phases.push_back({name, summarize(phaseTimes[name])});
     r.error = compareImages(last, reference);
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx",
-                  static_cast<unsigned long long>(fnv1a64(std::string_view(
-                      reinterpret_cast<const char*>(last.pixels.data()),
-                      last.pixels.size() * sizeof(float)))));
-    r.imageHash = hash;
+    r.imageHash = imageHash(last);
     r.hasError = true;
     if (!imageDir.empty()) writeImage(last, (fs::path(imageDir) / (fileName(mode.name) + ".png")).string());
   } catch (const std::exception& e) {
@@ -319,12 +324,7 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
     if (haveLast) {
       r.error = compareImages(last, reference);
       r.hasError = true;
-      char hash[17];
-      std::snprintf(hash, sizeof hash, "%016llx",
-                    static_cast<unsigned long long>(fnv1a64(std::string_view(
-                        reinterpret_cast<const char*>(last.pixels.data()),
-                        last.pixels.size() * sizeof(float)))));
-      r.imageHash = hash;
+      r.imageHash = imageHash(last);
     } else {
       r.notes.push_back("step " + std::to_string(referenceStep) +
                         " (the reference's) was not rendered: no error");
