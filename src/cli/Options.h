@@ -70,6 +70,10 @@ void addViewOptions(CLI::App& app, ViewOptions& view);
 // --array, both read only that one.
 enum class ArraysNeeded { All, Mapped };
 TetMesh loadMesh(const MeshOptions& mesh, ArraysNeeded needed);
+// The forms of series `play` and `view` accept, for their --help.
+inline constexpr const char* kSeriesForms =
+    "a .pvd collection; a printf pattern (run_%04d.vtu); a file whose name ends in digits "
+    "(run_0000.vtu: its numbered siblings); or one file whose arrays are the steps (--array GLOB)";
 // How `play` and `view` open the mesh argument as a series (io/Series.h).
 SeriesOptions seriesOptions(const MeshOptions& mesh);
 // The checks `--tf-range fixed|first|global` needs against the transfer-function options:

@@ -121,9 +121,7 @@ Run addPlayCommand(CLI::App& app) {
   addViewOptions(*cmd, *view);
   // The positional argument addMeshOptions named "mesh" is the series here.
   if (auto* mesh = cmd->get_option_no_throw("mesh"))
-    mesh->description("The series: a .pvd collection; a printf pattern (run_%04d.vtu); a file "
-                      "whose name ends in digits (run_0000.vtu: its numbered siblings); or one "
-                      "file whose arrays are the steps (with --array GLOB)");
+    mesh->description(std::string("The series: ") + kSeriesForms);
   if (auto* array = cmd->get_option_no_throw("--array"))
     array->description("Point array to map (default: the first); a glob (temp_*, t?, [ab]*) picks one "
                        "array per step from one file, in natural order (temp_2 before temp_10)");

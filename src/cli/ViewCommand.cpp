@@ -80,9 +80,8 @@ Run addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewCommandOptions>();
   addViewOptions(*cmd, *view);
   if (auto* mesh = cmd->get_option_no_throw("mesh"))
-    mesh->description("The mesh, or a time series as `ptvr play` takes it: a .pvd collection; a "
-                      "printf pattern (run_%04d.vtu); a file whose name ends in digits (run_0000.vtu: "
-                      "its numbered siblings); or one file whose arrays are the steps (--array GLOB)");
+    mesh->description(std::string("The mesh, or a time series as `ptvr play` takes it: ") +
+                      kSeriesForms);
   const char* vg = "Viewer";
   cmd->add_option("--script", o->script,
                   "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, "
