@@ -23,6 +23,7 @@ namespace ptvr {
 struct BufferLimits {
   std::size_t maxShaderStorageBlockSize = 0;  // bytes (GL_MAX_SHADER_STORAGE_BLOCK_SIZE)
   std::size_t maxTextureBufferSize = 0;       // texels (GL_MAX_TEXTURE_BUFFER_SIZE)
+  std::size_t maxUniformBlockSize = 0;        // bytes (GL_MAX_UNIFORM_BLOCK_SIZE)
 };
 
 // The limits of the current GL context (call with a context current and GL loaded).

@@ -223,6 +223,10 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   Gpu& gpu = *gpu_;
   gpu.context->makeCurrent();
   DebugGroup frameGroup("hapt: frame");
+  if (!gpu.limitsKnown) {
+    gpu.limits = queryBufferLimits();
+    gpu.limitsKnown = true;
+  }
 
   // --- static data, once per mesh and array -------------------------------------------
   auto t0 = Clock::now();
@@ -231,10 +235,6 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
       gpu.tetCount != mesh.cellCount()) {
     // Every per-vertex and per-cell array is one shader storage block: a mesh that does
     // not fit is an Error naming the buffer and the limit before anything is uploaded.
-    if (!gpu.limitsKnown) {
-      gpu.limits = queryBufferLimits();
-      gpu.limitsKnown = true;
-    }
     const std::string where = "HaptRenderer: " + (mesh.sourcePath.empty() ? std::string("<memory>") : mesh.sourcePath);
     const std::size_t nv = mesh.vertexCount(), nc = mesh.cellCount();
     const std::size_t ssbo = gpu.limits.maxShaderStorageBlockSize;
@@ -289,9 +289,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   if (nodes.empty()) nodes.push_back({0.0, glm::dvec3(0.0), 0.0});
   const int nodeCount = int(nodes.size());
   const std::size_t transferBytes = std::size_t(nodeCount) * 2 * sizeof(glm::vec4);
-  GLint maxBlock = 0;
-  glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxBlock);
-  if (transferBytes > std::size_t(maxBlock))
+  const std::size_t maxBlock = gpu.limits.maxUniformBlockSize;
+  if (transferBytes > maxBlock)
     throw Error("HaptRenderer::render: the transfer function has " + std::to_string(nodes.size()) +
                 " nodes; this GL allows " + std::to_string(maxBlock / 32));
   std::vector<glm::vec4> transfer(std::size_t(nodeCount) * 2, glm::vec4(0.f));
@@ -334,7 +333,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   }
   if (!iso.empty()) {
     const std::size_t isoBytes = iso.size() * 2 * sizeof(glm::vec4);
-    if (isoBytes > std::size_t(maxBlock))
+    if (isoBytes > maxBlock)
       throw Error("HaptRenderer::render: --iso: " + std::to_string(iso.size()) +
                   " iso-surfaces; this GL allows " + std::to_string(maxBlock / 32));
     std::vector<glm::vec4> table(iso.size() * 2, glm::vec4(0.f));
