@@ -114,8 +114,8 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
 
   // firstArrayOnly: only the first component's columns are parsed and stored; the
   // others are split into tokens (to check the line's shape) and left alone.
-  const bool firstOnly = options.firstArrayOnly && options.arrays.empty();
-  std::size_t componentsInFile = 0;
+  const bool firstOnly = firstArrayOnly(options);
+  std::vector<std::string> componentsInFile;
   if (nd > 0) {
     // "ncomp len1 len2 ...", then ncomp lines "label, units", then nnodes lines "id values".
     if (!scan.next(tok)) scan.failAtEnd("expected the node data header \"ncomp len1 len2 ...\"");
@@ -147,7 +147,7 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
       scan.fail("node data of " + std::to_string(total) + " values for each of " + withCommas(nodes) +
                 " nodes cannot fit in the " + withCommas(scan.remaining()) +
                 " bytes left: a truncated file or a wrong header");
-    componentsInFile = labels.size();
+    componentsInFile = labels;
     if (firstOnly) labels.resize(1);
     const long long parsed = firstOnly ? lengths[0] : total;
     std::vector<std::vector<double>> values(static_cast<std::size_t>(parsed), std::vector<double>(nodes));
@@ -206,9 +206,7 @@ TetMesh parseAvsUcdAsciiText(std::string text, const std::string& path, const Re
   }
   // Cell data and model data follow; ptvr renders point data only.
   TetMesh mesh = meshFromCells(soup, path, "AVS UCD ASCII (.inp)", options);
-  if (firstOnly && componentsInFile > 1 && !mesh.arrays.empty())
-    mesh.readerNotes.push_back("point arrays loaded: 1 of " + std::to_string(componentsInFile) + " ('" +
-                               mesh.arrays[0].name + "', the first; --array picks another)");
+  noteFirstArrayOnly(mesh, options, componentsInFile, "");
   return mesh;
 }
 

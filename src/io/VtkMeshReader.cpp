@@ -48,6 +48,11 @@
 #include "io/NumberFormat.h"
 
 namespace ptvr::io {
+
+bool firstArrayOnly(const ReadOptions& options) {
+  return options.firstArrayOnly && options.arrays.empty();
+}
+
 namespace {
 
 // ---------------------------------------------------------------------------------
@@ -111,8 +116,20 @@ bool bookkeepingArray(const std::string& name) {
          name == "ObjectId" || name == "IBlank";
 }
 
-// ReadOptions::firstArrayOnly in effect: no array named, only the first wanted.
-bool firstOnly(const ReadOptions& options) { return options.firstArrayOnly && options.arrays.empty(); }
+}  // namespace
+
+void noteFirstArrayOnly(TetMesh& mesh, const ReadOptions& options, const std::vector<std::string>& inFile,
+                   const std::string& how) {
+  if (!firstArrayOnly(options)) return;
+  std::size_t n = 0;
+  for (const auto& name : inFile) n += bookkeepingArray(name) ? 0 : 1;
+  if (n <= 1 || mesh.arrays.empty()) return;
+  mesh.readerNotes.push_back("point arrays loaded: 1 of " + std::to_string(n) + " ('" +
+                             mesh.arrays[0].name + "', the first; --array picks another)" + how);
+}
+
+namespace {
+
 
 bool wanted(const std::string& name, const std::string& base, const ReadOptions& options) {
   if (options.arrays.empty()) return true;
@@ -127,7 +144,7 @@ void convertArrays(vtkDataSet* ds, const ReadOptions& options, Piece& piece) {
   for (int i = 0; i < pd->GetNumberOfArrays(); ++i) {
     // firstArrayOnly: the first array that yields something is the one; the readers that
     // can select before reading already left out the rest, the others drop it here.
-    if (firstOnly(options) && !piece.arrays.empty()) break;
+    if (firstArrayOnly(options) && !piece.arrays.empty()) break;
     vtkDataArray* a = pd->GetArray(i);  // null for string arrays
     if (!a) continue;
     const std::string name = a->GetName() ? a->GetName() : "array" + std::to_string(i);
@@ -444,18 +461,6 @@ void checkRequestedArrays(const TetMesh& mesh, const ReadOptions& options,
   }
 }
 
-// firstArrayOnly: says in readerNotes how many of the file's point arrays were loaded,
-// and how (`how`: "", or why the others were still read).
-void noteFirstOnly(TetMesh& mesh, const ReadOptions& options, const std::vector<std::string>& inFile,
-                   const std::string& how) {
-  if (!firstOnly(options)) return;
-  std::size_t n = 0;
-  for (const auto& name : inFile) n += bookkeepingArray(name) ? 0 : 1;
-  if (n <= 1 || mesh.arrays.empty()) return;
-  mesh.readerNotes.push_back("point arrays loaded: 1 of " + std::to_string(n) + " ('" +
-                             mesh.arrays[0].name + "', the first; --array picks another)" + how);
-}
-
 std::vector<Piece> leaves(vtkDataObject* data, const std::string& path, const ReadOptions& options,
                           VtkCapture& capture) {
   std::vector<Piece> pieces;
@@ -504,7 +509,7 @@ TetMesh readVtu(const std::string& path, const ReadOptions& options) {
   // decodes the others. Should it yield nothing numeric (a string array), read them all
   // and let convertArrays take the first that does, as a full read would.
   std::string first;
-  if (firstOnly(options))
+  if (firstArrayOnly(options))
     for (const auto& name : available)
       if (!bookkeepingArray(name)) {
         first = name;
@@ -528,7 +533,7 @@ TetMesh readVtu(const std::string& path, const ReadOptions& options) {
   }
   TetMesh mesh = assemble(pieces, path, "VTK XML unstructured grid (.vtu)", false);
   checkRequestedArrays(mesh, options, available);
-  noteFirstOnly(mesh, options, available, how);
+  noteFirstArrayOnly(mesh, options, available, how);
   addWarnings(capture, mesh);
   return mesh;
 }
@@ -550,7 +555,7 @@ TetMesh readLegacyVtk(const std::string& path, const ReadOptions& options) {
   auto pieces = leaves(out, path, options, capture);
   TetMesh mesh = assemble(pieces, path, "VTK legacy (.vtk)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(out));
-  noteFirstOnly(mesh, options, pointArrayNames(out),
+  noteFirstArrayOnly(mesh, options, pointArrayNames(out),
                 "; VTK's legacy reader parses every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
@@ -570,7 +575,7 @@ TetMesh readAvsUcd(const std::string& path, const ReadOptions& options) {
   auto pieces = leaves(reader->GetOutput(), path, options, capture);
   TetMesh mesh = assemble(pieces, path, "AVS UCD binary (.inp)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(reader->GetOutput()));
-  noteFirstOnly(mesh, options, pointArrayNames(reader->GetOutput()),
+  noteFirstArrayOnly(mesh, options, pointArrayNames(reader->GetOutput()),
                 "; VTK's binary UCD reader reads every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
@@ -616,7 +621,7 @@ TetMesh readPlot3d(const std::string& path, const ReadOptions& options) {
                        {"Density", "StagnationEnergy", "Momentum", "Momentum_X", "Momentum_Y",
                         "Momentum_Z", "Pressure"});
   if (!options.qFile.empty())
-    noteFirstOnly(mesh, options, {"Density", "StagnationEnergy", "Momentum", "Pressure"},
+    noteFirstArrayOnly(mesh, options, {"Density", "StagnationEnergy", "Momentum", "Pressure"},
                   "; no Pressure computed, but VTK's PLOT3D reader reads the whole q file");
   addWarnings(capture, mesh);
   return mesh;
@@ -636,7 +641,7 @@ TetMesh readExodus(const std::string& path, const ReadOptions& options) {
   std::vector<std::string> available;
   for (int i = 0; i < reader->GetNumberOfPointResultArrays(); ++i)
     available.push_back(reader->GetPointResultArrayName(i));
-  if (firstOnly(options) && !available.empty()) {
+  if (firstArrayOnly(options) && !available.empty()) {
     // Only the first node variable is read from the file (all are numeric).
     reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 0);
     reader->SetPointResultArrayStatus(available[0].c_str(), 1);
@@ -681,7 +686,7 @@ TetMesh readExodus(const std::string& path, const ReadOptions& options) {
     mesh.readerNotes.push_back("time step " + std::to_string(options.timeStep) + " of " +
                                std::to_string(times.size()) + " loaded");
   checkRequestedArrays(mesh, options, available);
-  noteFirstOnly(mesh, options, available, "");
+  noteFirstArrayOnly(mesh, options, available, "");
   addWarnings(capture, mesh);
   return mesh;
 }

@@ -23,6 +23,15 @@ struct CellSoup {
 TetMesh meshFromCells(const CellSoup& cells, const std::string& path, const std::string& label,
                       const ReadOptions& options);
 
+// ReadOptions::firstArrayOnly in effect: no array named, only the first one wanted.
+bool firstArrayOnly(const ReadOptions& options);
+// With firstArrayOnly in effect and more than one point array in the file (`inFile`, its
+// names; reader bookkeeping arrays do not count), the readerNotes line "point arrays
+// loaded: 1 of N ('name', the first; --array picks another)" followed by `how` (why the
+// others were still read, or "").
+void noteFirstArrayOnly(TetMesh& mesh, const ReadOptions& options,
+                        const std::vector<std::string>& inFile, const std::string& how);
+
 // `format` is one of vtu|vtk|inp|plot3d|exodus (already resolved by readMesh()).
 TetMesh readWithVtk(const std::string& path, const std::string& format, const ReadOptions& options);
 
