@@ -23,7 +23,7 @@ Prefetcher::~Prefetcher() {
   if (reader_.joinable()) reader_.join();
 }
 
-PrefetchItem Prefetcher::decode(const Series& series, std::size_t step) {
+PrefetchItem decodeStep(const Series& series, std::size_t step) {
   const auto t0 = std::chrono::steady_clock::now();
   PrefetchItem item;
   item.step = step;
@@ -43,7 +43,7 @@ void Prefetcher::readerLoop() {
       changed_.wait(lock, [&] { return stop_ || queue_.size() < depth_; });
       if (stop_) return;
     }
-    PrefetchItem item = decode(series_, order_[i]);
+    PrefetchItem item = decodeStep(series_, order_[i]);
     const std::size_t bytes = item.data ? item.data->bytes() : 0;
     {
       std::lock_guard lock(mutex_);
@@ -61,7 +61,7 @@ std::optional<PrefetchItem> Prefetcher::next() {
   if (handed_ >= order_.size()) return std::nullopt;
   PrefetchItem item;
   if (depth_ == 0) {
-    item = decode(series_, order_[handed_]);
+    item = decodeStep(series_, order_[handed_]);
     std::lock_guard lock(mutex_);
     lastBytes_ = item.data ? item.data->bytes() : 0;
     peakBytes_ = std::max(peakBytes_, lastBytes_);

@@ -26,6 +26,11 @@ struct PrefetchItem {
   double decodeSeconds = 0;      // what the reader spent on it (also when it failed)
 };
 
+// Loads step `step` of `series` (Series::loadStep), timed; a failure becomes the item's
+// error instead of an exception. What the Prefetcher and the viewer's StepLoader run on
+// their reader threads.
+PrefetchItem decodeStep(const Series& series, std::size_t step);
+
 class Prefetcher {
 public:
   // Plays `order` (indices into `series`, which must outlive the prefetcher).
@@ -43,7 +48,6 @@ public:
 
 private:
   void readerLoop();
-  static PrefetchItem decode(const Series& series, std::size_t step);
 
   const Series& series_;
   std::vector<std::size_t> order_;

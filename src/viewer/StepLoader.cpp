@@ -1,7 +1,6 @@
 #include "viewer/StepLoader.h"
 
 #include <algorithm>
-#include <chrono>
 
 namespace ptvr::viewer {
 
@@ -65,15 +64,7 @@ void StepLoader::loop() {
     });
     if (stop_) return;
     lock.unlock();
-    const auto t0 = std::chrono::steady_clock::now();
-    PrefetchItem item;
-    item.step = *next;
-    try {
-      item.data = series_.loadStep(*next);
-    } catch (const std::exception& e) {
-      item.error = e.what();
-    }
-    item.decodeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    PrefetchItem item = decodeStep(series_, *next);
     lock.lock();
     // Kept only if still wanted (the viewer may have moved on while it was decoded).
     if (std::find(wanted_.begin(), wanted_.end(), *next) != wanted_.end()) done_[*next] = std::move(item);
