@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 
 #include <glm/vec3.hpp>
@@ -66,28 +67,31 @@ inline double dawson(double y) {
   return sum / (2.0 * y);
 }
 
-// Gauss–Legendre nodes and weights on [0, 1], computed once by Newton's method.
-template <int N>
+// Gauss–Legendre nodes and weights on [0, 1], computed once by Newton's method, in T
+// (the tests' high-precision references use long double).
+template <int N, class T = double>
 struct GaussLegendre01 {
-  std::array<double, N> x{}, w{};
+  std::array<T, N> x{}, w{};
   GaussLegendre01() {
+    // Newton stops once the step is below this (converged to T's precision).
+    constexpr T stop = std::numeric_limits<T>::digits > 53 ? T(1e-19L) : T(1e-16);
     for (int i = 0; i < N; ++i) {
-      double z = std::cos(std::numbers::pi * (i + 0.75) / (N + 0.5));
-      double dp = 1;
+      T z = std::cos(std::numbers::pi_v<T> * (T(i) + T(0.75)) / (T(N) + T(0.5)));
+      T dp = 1;
       for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = z;  // Legendre recurrence for P_N(z) and its derivative
+        T p0 = 1, p1 = z;  // Legendre recurrence for P_N(z) and its derivative
         for (int k = 2; k <= N; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+          const T p2 = ((T(2) * k - T(1)) * z * p1 - (T(k) - T(1)) * p0) / T(k);
           p0 = p1;
           p1 = p2;
         }
-        dp = N * (z * p1 - p0) / (z * z - 1.0);
-        const double dz = p1 / dp;
+        dp = T(N) * (z * p1 - p0) / (z * z - T(1));
+        const T dz = p1 / dp;
         z -= dz;
-        if (std::abs(dz) < 1e-16) break;
+        if (std::abs(dz) < stop) break;
       }
-      x[i] = 0.5 * (1.0 - z);
-      w[i] = 1.0 / ((1.0 - z * z) * dp * dp);  // 2/((1−z²)P'²) halved for [0,1]
+      x[i] = T(0.5) * (T(1) - z);
+      w[i] = T(1) / ((T(1) - z * z) * dp * dp);  // 2/((1−z²)P'²) halved for [0,1]
     }
   }
   static const GaussLegendre01& get() {

@@ -1,6 +1,7 @@
 // Ψ against numerical quadrature in long double, limits and closed forms; the special
 // functions against independent long-double evaluations; the table's error.
 #include "hapt/PartialPreintegration.h"
+#include "reference/SegmentIntegral.h"
 
 #include <gtest/gtest.h>
 
@@ -16,36 +17,8 @@ namespace {
 
 using LD = long double;
 
-// Gauss–Legendre nodes and weights on [0, 1], by Newton's method on P_n in long double.
-struct GaussLegendre {
-  std::vector<LD> x, w;
-  explicit GaussLegendre(int n) {
-    const LD pi = 3.141592653589793238462643383279502884L;
-    for (int i = 0; i < n; ++i) {
-      LD z = std::cos(pi * (LD(i) + 0.75L) / (LD(n) + 0.5L));
-      LD dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        LD p0 = 1, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const LD p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1);
-        const LD dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-19L) break;
-      }
-      x.push_back(0.5L * (1 - z));
-      w.push_back(1 / ((1 - z * z) * dp * dp));  // 2/((1−z²)P'²) halved for [0, 1]
-    }
-  }
-};
-
-const GaussLegendre& gl16() {
-  static const GaussLegendre g(16);
-  return g;
-}
+// Gauss–Legendre nodes and weights on [0, 1] in long double.
+const reference::GaussLegendre01<16, LD>& gl16() { return reference::GaussLegendre01<16, LD>::get(); }
 
 // ∫₀¹ exp(−(a u + (b−a) u²/2)) du: the integrand is negligible (< e^−100) beyond the u
 // where the optical depth reaches 100, so [0, u_max] is split into 64 equal parts (the

@@ -9,38 +9,15 @@
 #include <cmath>
 #include <vector>
 
+#include "reference/SegmentIntegral.h"
+
 namespace ptvr::stability {
 
 using LD = long double;
 
-// Gauss–Legendre nodes/weights on [0, 1] (Newton on the Legendre recurrence).
-struct GaussLegendreLD {
-  std::vector<LD> x, w;
-  explicit GaussLegendreLD(int n) {
-    const LD pi = 3.141592653589793238462643383279502884L;
-    for (int i = 0; i < n; ++i) {
-      LD z = std::cos(pi * (LD(i) + 0.75L) / (LD(n) + 0.5L)), dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        LD p0 = 1, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const LD p2 = (LD(2 * k - 1) * z * p1 - LD(k - 1) * p0) / LD(k);
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = LD(n) * (z * p1 - p0) / (z * z - 1);
-        const LD dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-19L) break;
-      }
-      x.push_back(0.5L * (1 - z));
-      w.push_back(1 / ((1 - z * z) * dp * dp));
-    }
-  }
-};
-
-inline const GaussLegendreLD& gaussLegendre20() {
-  static const GaussLegendreLD g(20);
-  return g;
+// Gauss–Legendre nodes/weights on [0, 1], in long double.
+inline const reference::GaussLegendre01<20, LD>& gaussLegendre20() {
+  return reference::GaussLegendre01<20, LD>::get();
 }
 
 struct PsiRef {
