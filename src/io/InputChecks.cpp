@@ -69,8 +69,9 @@ NonManifold nonManifoldFaces(const TetMesh& mesh) {
   return out;
 }
 
-// Cells with the same vertex set as an earlier cell: count and the first (cell, earlier).
-std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>> duplicateCells(const std::vector<Tet>& tets) {
+// Each cell's vertex set (its vertices sorted) with its id, sorted: cells with the same
+// vertex set are adjacent, the earliest first.
+std::vector<std::pair<Tet, std::uint32_t>> cellsByVertexSet(const std::vector<Tet>& tets) {
   std::vector<std::pair<Tet, std::uint32_t>> sorted(tets.size());
   for (std::uint32_t c = 0; c < tets.size(); ++c) {
     Tet s = tets[c];
@@ -78,6 +79,12 @@ std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>> duplicateCells(c
     sorted[c] = {s, c};
   }
   std::sort(sorted.begin(), sorted.end());
+  return sorted;
+}
+
+// Cells with the same vertex set as an earlier cell: count and the first (cell, earlier).
+std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>> duplicateCells(const std::vector<Tet>& tets) {
+  const std::vector<std::pair<Tet, std::uint32_t>> sorted = cellsByVertexSet(tets);
   std::size_t n = 0;
   std::pair<std::uint32_t, std::uint32_t> first{0, 0};
   for (std::size_t i = 1; i < sorted.size(); ++i)
@@ -225,13 +232,7 @@ void sanitize(TetMesh& mesh, const std::string& where) {
   }
   // 4. Duplicate cells: the same vertex set, whatever the order.
   {
-    std::vector<std::pair<Tet, std::uint32_t>> sorted(kept.size());
-    for (std::uint32_t c = 0; c < kept.size(); ++c) {
-      Tet s = kept[c];
-      std::sort(s.begin(), s.end());
-      sorted[c] = {s, c};
-    }
-    std::sort(sorted.begin(), sorted.end());
+    const std::vector<std::pair<Tet, std::uint32_t>> sorted = cellsByVertexSet(kept);
     std::vector<char> drop(kept.size(), 0);
     for (std::size_t i = 1; i < sorted.size(); ++i)
       if (sorted[i].first == sorted[i - 1].first) {
