@@ -18,6 +18,15 @@ function(ptvr_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# ptvr_cli_error(<name> <regex> <ptvr arguments>...): `ptvr <arguments>` must fail with a
+# clear message matching <regex> and a non-zero exit (tests/cli/expect_error.cmake).
+function(ptvr_cli_error name regex)
+  add_test(NAME cli.error.${name} COMMAND "${CMAKE_COMMAND}" "-DPTVR=$<TARGET_FILE:ptvr>"
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREGEX=${regex}" "-DARGS=${ARGN}"
+    -P "${PROJECT_SOURCE_DIR}/tests/cli/expect_error.cmake")
+  set_tests_properties(cli.error.${name} PROPERTIES LABELS cpu)
+endfunction()
+
 foreach(dir core io gl image reference hapt sort iso stability play fuzz bench cli viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -11,13 +11,8 @@ add_test(NAME cli.render.help_lists_renderers COMMAND ptvr render --help)
 set_tests_properties(cli.render.help_lists_renderers PROPERTIES LABELS cpu
   PASS_REGULAR_EXPRESSION "reference:")
 
-# Bad input: a clear message naming the thing at fault, and a non-zero exit.
-function(ptvr_cli_error name regex)
-  add_test(NAME cli.error.${name} COMMAND "${CMAKE_COMMAND}" -DPTVR=${PTVR_EXE}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREGEX=${regex}" "-DARGS=${ARGN}"
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake")
-  set_tests_properties(cli.error.${name} PROPERTIES LABELS cpu)
-endfunction()
+# Bad input: a clear message naming the thing at fault, and a non-zero exit
+# (ptvr_cli_error, tests/CMakeLists.txt).
 ptvr_cli_error(missing_mesh "readMesh: .*nope.vtk: no such file" info nope.vtk)
 ptvr_cli_error(unknown_array "meshes/post.vtk: no point array 'Nope'; the file has: Pressure"
   render meshes/post.vtk --array Nope -o ${PTVR_TEST_OUTPUT}/x.png)

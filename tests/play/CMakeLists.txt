@@ -32,22 +32,16 @@ add_test(NAME cli.play.stats COMMAND ptvr play tests/play/data/two.pvd --size 32
 set_tests_properties(cli.play.stats PROPERTIES LABELS gl PASS_REGULAR_EXPRESSION
   "scanned 2/2 steps.*io wait +decode +upload +sort +draw +other +write.*total.*playback: 2 frames.*playback / static")
 
-# Bad input: a clear message and exit 1 (expect_error.cmake of the CLI tests).
-function(ptvr_play_error name regex)
-  add_test(NAME cli.error.${name} COMMAND "${CMAKE_COMMAND}" -DPTVR=${PTVR_EXE}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREGEX=${regex}" "-DARGS=${ARGN}"
-    -P "${PROJECT_SOURCE_DIR}/tests/cli/expect_error.cmake")
-  set_tests_properties(cli.error.${name} PROPERTIES LABELS cpu)
-endfunction()
-ptvr_play_error(play_bad_pvd "pvd: tests/play/data/bad.pvd: line 5: timestep 'zero' is not a finite number"
+# Bad input: a clear message and exit 1 (ptvr_cli_error, tests/CMakeLists.txt).
+ptvr_cli_error(play_bad_pvd "pvd: tests/play/data/bad.pvd: line 5: timestep 'zero' is not a finite number"
   play tests/play/data/bad.pvd -o ${PTVR_TEST_OUTPUT}/play/x_%d.png)
-ptvr_play_error(play_no_pattern "-o: '.*x.png' has no integer conversion .*2 frames would overwrite each other"
+ptvr_cli_error(play_no_pattern "-o: '.*x.png' has no integer conversion .*2 frames would overwrite each other"
   play tests/play/data/two.pvd -o ${PTVR_TEST_OUTPUT}/play/x.png)
-ptvr_play_error(play_bad_range "--range: '5:9': the series has 2 steps"
+ptvr_cli_error(play_bad_range "--range: '5:9': the series has 2 steps"
   play tests/play/data/two.pvd --range 5:9 -o ${PTVR_TEST_OUTPUT}/play/x_%d.png)
-ptvr_play_error(play_fixed_preset "--tf-range fixed: the shipped preset 'default' has no data range"
+ptvr_cli_error(play_fixed_preset "--tf-range fixed: the shipped preset 'default' has no data range"
   play tests/play/data/two.pvd --tf-range fixed -o ${PTVR_TEST_OUTPUT}/play/x_%d.png)
-ptvr_play_error(play_no_match "no file matches the pattern"
+ptvr_cli_error(play_no_match "no file matches the pattern"
   play tests/play/data/none_%04d.vtu -o ${PTVR_TEST_OUTPUT}/play/x_%d.png)
-ptvr_play_error(play_array_glob "no point array matches 'temp_\\*'; the file has: Pressure"
+ptvr_cli_error(play_array_glob "no point array matches 'temp_\\*'; the file has: Pressure"
   play meshes/post.vtk --array temp_* -o ${PTVR_TEST_OUTPUT}/play/x_%d.png)
