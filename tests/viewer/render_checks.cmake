@@ -1,4 +1,9 @@
-# Included by the viewer's window tests: the two checks they make after `ptvr view`.
+# Included by the viewer's window tests (after window_launcher.cmake): running `ptvr view`
+# and the two checks they make after it.
+#
+# ptvr_run_view(WHAT TIMEOUT ARGS...): `ptvr view ARGS...` through the launcher, which must
+# exit 0 within TIMEOUT seconds; its stdout and stderr are printed and left in `out` and
+# `err`. WHAT names the run in messages.
 #
 # ptvr_camera_args(OUT VAR): the camera line that the script's `camera-out` printed in the
 # viewer's stdout OUT, split into a list of `ptvr render` arguments in VAR; a missing line
@@ -11,6 +16,18 @@
 # step (1/255) on at most 0.1% of the pixels, for a camera basis that
 # orthogonalizeViewUp() may re-round in the last bit on the way back in. WHAT names the
 # case in messages; the difference goes to DIFF. Needs PTVR and SOURCE_DIR.
+function(ptvr_run_view what timeout)
+  execute_process(COMMAND ${launcher} "${PTVR}" view ${ARGN}
+    WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+    TIMEOUT ${timeout})
+  message("ptvr view (${what}): rc ${rc}\n--- stdout\n${out}--- stderr\n${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ptvr view --script (${what}) failed (${rc})")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
 function(ptvr_camera_args out var)
   string(REGEX MATCH "--camera-position[^\n]*" camera "${out}")
   if(camera STREQUAL "")

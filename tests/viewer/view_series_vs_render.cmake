@@ -44,14 +44,8 @@ if(NOT DEFINED launcher)
   return()
 endif()
 set(common --tf default --scalar-range 0,1 --background 0.1,0.1,0.15)
-execute_process(COMMAND ${launcher} "${PTVR}" view "${dir}/steps/run.pvd" --size 320,240 ${common}
-  --tf-range fixed --stats --script "${script}"
-  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-  TIMEOUT 150)
-message("ptvr view: rc ${rc}\n--- stdout\n${out}--- stderr\n${err}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "ptvr view --script on a series failed (${rc})")
-endif()
+ptvr_run_view("a series" 150 "${dir}/steps/run.pvd" --size 320,240 ${common}
+  --tf-range fixed --stats --script "${script}")
 if(NOT err MATCHES "step 2, io wait [0-9.]+ ms, decode [0-9.]+ ms")
   message(FATAL_ERROR "--stats printed no per-frame io wait / decode for the series")
 endif()
@@ -86,14 +80,8 @@ screenshot ${dir}/topo_step0.png
 quit
 ")
 list(APPEND common --unit-distance 0.3)
-execute_process(COMMAND ${launcher} "${PTVR}" view "${dir}/topo/run.pvd" --size 240,180 ${common}
-  --script "${script}"
-  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-  TIMEOUT 150)
-message("ptvr view (topology change): rc ${rc}\n--- stdout\n${out}--- stderr\n${err}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "ptvr view --script on a series with a topology change failed (${rc})")
-endif()
+ptvr_run_view("a series with a topology change" 150 "${dir}/topo/run.pvd" --size 240,180 ${common}
+  --script "${script}")
 if(NOT err MATCHES "step 3: topology changed .*step 0: topology changed")
   message(FATAL_ERROR "the viewer did not report the two topology changes")
 endif()
