@@ -13,6 +13,7 @@
 
 #include "bench/ReferenceCache.h"
 #include "core/Error.h"
+#include "render/Counters.h"
 #include "core/IsoSurface.h"
 #include "image/ImageIO.h"
 #include "io/Series.h"
@@ -78,7 +79,7 @@ void printRow(std::ostream& os, const ModeResult& r) {
   }
   const std::string name = r.isReference ? "= reference" : r.mode;
   // Cells the last frame drew (renderers that cull say so; "-" for the others).
-  const double drawnCells = counter(r.counters, "cells drawn");
+  const double drawnCells = counter(r.counters, counter::kCellsDrawn);
   char drawn[32] = "-";
   if (drawnCells >= 0) std::snprintf(drawn, sizeof drawn, "%.0f", drawnCells);
   std::snprintf(buf, sizeof buf,

@@ -15,6 +15,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/Error.h"
+#include "render/Counters.h"
 #include "gl/Bindings.h"
 #include "gl/Context.h"
 #include "gl/Debug.h"
@@ -281,7 +282,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     scalarBytes = values.size() * sizeof(float);
     gpu.rangesValid = gpu.visibleValid = false;
   }
-  stats.setCounter("scalar bytes uploaded", double(scalarBytes));
+  stats.setCounter(counter::kScalarBytesUploaded, double(scalarBytes));
 
   // transfer function: std140 arrays of vec4 (x, τ, 0, 0) and (r, g, b, 0); the node
   // count is compiled into the shader variant. An empty one is one transparent node.
@@ -347,8 +348,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     }
     glNamedBufferSubData(gpu.iso.id(), 0, GLsizeiptr(isoBytes), table.data());
   }
-  stats.setCounter("iso surfaces", double(iso.size()));
-  stats.setCounter("gradient bytes uploaded", double(gradientBytes));
+  stats.setCounter(counter::kIsoSurfaces, double(iso.size()));
+  stats.setCounter(counter::kGradientBytesUploaded, double(gradientBytes));
   stats.addPhase("upload", secondsSince(t0));
 
   // --- empty-space culling: O(cells) when the mesh, array, opacity curve, iso-values or
@@ -410,9 +411,9 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const bool filterAfterSort = gpu.sorter->ordersThroughNeighbors() && drawCount < mesh.cellCount();
   const std::span<const std::uint32_t> sortSet =
       filterAfterSort ? std::span<const std::uint32_t>() : subset;
-  stats.setCounter("cells culled", double(emptyCulled));
-  stats.setCounter("cells outside the view", double(mesh.cellCount() - emptyCulled - drawCount));
-  stats.setCounter("cells drawn", double(drawCount));
+  stats.setCounter(counter::kCellsCulled, double(emptyCulled));
+  stats.setCounter(counter::kCellsOutsideView, double(mesh.cellCount() - emptyCulled - drawCount));
+  stats.setCounter(counter::kCellsDrawn, double(drawCount));
   stats.addPhase("cull", secondsSince(t0));
 
   // --- sort -----------------------------------------------------------------------------
@@ -449,7 +450,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
                             " cells and the culled ones were dropped from the order, so that "
                             "culling leaves the order of the drawn cells as it is");
     }
-    stats.setCounter("cells sorted", double(filterAfterSort ? mesh.cellCount() : drawCount));
+    stats.setCounter(counter::kCellsSorted, double(filterAfterSort ? mesh.cellCount() : drawCount));
     if (gpu.sorter->onGpu()) {
       if (gpu.sorter->glOrderBuffer() == 0)
         throw Error("HaptRenderer::render: --sorter " + config_.sorter +
@@ -477,9 +478,9 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   if (reuse) stats.notes.push_back("sort skipped: view and visible cells unchanged");
   else if (drawCount == 0 && mesh.cellCount() > 0)
     stats.notes.push_back("sort skipped: every cell is culled");
-  stats.setCounter("sorter prepares", prepare ? 1.0 : 0.0);
-  stats.setCounter("order bytes uploaded", double(uploadedBytes));
-  stats.setCounter("sort skipped", skipSort ? 1.0 : 0.0);
+  stats.setCounter(counter::kSorterPrepares, prepare ? 1.0 : 0.0);
+  stats.setCounter(counter::kOrderBytesUploaded, double(uploadedBytes));
+  stats.setCounter(counter::kSortSkipped, skipSort ? 1.0 : 0.0);
   stats.addPhase("sort", secondsSince(t0));
 
   // --- draw -----------------------------------------------------------------------------
@@ -642,7 +643,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   t0 = Clock::now();
   ImageRGBA image = gpu.framebuffer->readback();
   stats.addPhase("readback", secondsSince(t0));
-  stats.setCounter("tets", double(mesh.cellCount()));
+  stats.setCounter(counter::kTets, double(mesh.cellCount()));
   // GPU memory this renderer holds: its buffers, the float framebuffer, the Psi table (not
   // the sorter's buffers).
   std::size_t gpuBytes = bufferBytes(gpu.positions) + bufferBytes(gpu.scalars[0]) +
@@ -653,7 +654,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
               (gpu.framebuffer->format() == FloatFormat::RGBA32F ? 16u : 8u);
   if (gpu.psiTable) gpuBytes += std::size_t(512) * 512 * sizeof(float);
   if (gpu.preint) gpuBytes += gpu.preint->bytes();
-  stats.setCounter("gpu bytes", double(gpuBytes));
+  stats.setCounter(counter::kGpuBytes, double(gpuBytes));
   return image;
 }
 

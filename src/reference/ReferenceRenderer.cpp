@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/Error.h"
+#include "render/Counters.h"
 #include "reference/TetRayCaster.h"
 
 namespace ptvr {
@@ -95,17 +96,17 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
     total += counters;
   }
   stats.addPhase("trace", secondsSince(t0));
-  stats.setCounter("rays", double(total.rays));
-  stats.setCounter("cell segments", double(total.segments));
-  stats.setCounter("pieces", double(total.pieces));
-  stats.setCounter("boundary entries", double(total.entries));
-  stats.setCounter("boundary re-entries", double(total.reentries));
-  stats.setCounter("walk fallbacks", double(total.fallbacks));
-  stats.setCounter("walk step limits", double(total.stepLimits));
-  stats.setCounter("skipped entries", double(total.skippedEntries));
-  stats.setCounter("skipped boundary faces", double(caster.skippedBoundaryFaces()));
-  stats.setCounter("iso hits", double(total.isoHits));
-  stats.setCounter("threads", double(threads));
+  stats.setCounter(counter::kRays, double(total.rays));
+  stats.setCounter(counter::kCellSegments, double(total.segments));
+  stats.setCounter(counter::kPieces, double(total.pieces));
+  stats.setCounter(counter::kBoundaryEntries, double(total.entries));
+  stats.setCounter(counter::kBoundaryReentries, double(total.reentries));
+  stats.setCounter(counter::kWalkFallbacks, double(total.fallbacks));
+  stats.setCounter(counter::kWalkStepLimits, double(total.stepLimits));
+  stats.setCounter(counter::kSkippedEntries, double(total.skippedEntries));
+  stats.setCounter(counter::kSkippedBoundaryFaces, double(caster.skippedBoundaryFaces()));
+  stats.setCounter(counter::kIsoHits, double(total.isoHits));
+  stats.setCounter(counter::kThreads, double(threads));
   if (total.stepLimits > 0 || total.skippedEntries > 0)
     stats.notes.push_back("reference: " + std::to_string(total.stepLimits) +
                           " walks hit the step limit and " + std::to_string(total.skippedEntries) +

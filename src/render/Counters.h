@@ -1,0 +1,34 @@
+#pragma once
+// The names of FrameStats counters, declared once: renderers set them, `--stats`, the
+// bench's table and the tests read them by these constants, so a renamed or misspelt
+// counter is a compile error rather than a column that silently reads -1.
+namespace ptvr::counter {
+
+// HAPT (and any renderer built from the stages)
+inline constexpr const char* kTets = "tets";
+inline constexpr const char* kGpuBytes = "gpu bytes";
+inline constexpr const char* kSorterPrepares = "sorter prepares";
+inline constexpr const char* kOrderBytesUploaded = "order bytes uploaded";
+inline constexpr const char* kScalarBytesUploaded = "scalar bytes uploaded";
+inline constexpr const char* kCellsCulled = "cells culled";
+inline constexpr const char* kCellsOutsideView = "cells outside the view";
+inline constexpr const char* kCellsDrawn = "cells drawn";
+inline constexpr const char* kCellsSorted = "cells sorted";
+inline constexpr const char* kSortSkipped = "sort skipped";
+inline constexpr const char* kIsoSurfaces = "iso surfaces";
+inline constexpr const char* kGradientBytesUploaded = "gradient bytes uploaded";
+
+// The reference ray caster
+inline constexpr const char* kRays = "rays";
+inline constexpr const char* kCellSegments = "cell segments";
+inline constexpr const char* kPieces = "pieces";
+inline constexpr const char* kBoundaryEntries = "boundary entries";
+inline constexpr const char* kBoundaryReentries = "boundary re-entries";
+inline constexpr const char* kWalkFallbacks = "walk fallbacks";
+inline constexpr const char* kWalkStepLimits = "walk step limits";
+inline constexpr const char* kSkippedEntries = "skipped entries";
+inline constexpr const char* kSkippedBoundaryFaces = "skipped boundary faces";
+inline constexpr const char* kIsoHits = "iso hits";
+inline constexpr const char* kThreads = "threads";
+
+}  // namespace ptvr::counter
