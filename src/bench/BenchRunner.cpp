@@ -12,7 +12,9 @@
 #include <ostream>
 
 #include "bench/ReferenceCache.h"
+#include "core/Clock.h"
 #include "core/Error.h"
+#include "core/Hash.h"
 #include "render/Counters.h"
 #include "core/IsoSurface.h"
 #include "image/ImageIO.h"
@@ -23,8 +25,6 @@
 namespace ptvr::bench {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
 double peakRssMiB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -32,10 +32,6 @@ double peakRssMiB() {
 }
 
 namespace {
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string fileName(std::string mode) {
   for (auto& c : mode)

@@ -9,21 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/Hash.h"
 #include "core/IsoSurface.h"
 #include "image/ImageIO.h"
 
 namespace ptvr::bench {
 
 namespace fs = std::filesystem;
-
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t seed) {
-  std::uint64_t h = seed;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
 
 FileIdentity identifyFile(const std::string& path) {
   FileIdentity id;

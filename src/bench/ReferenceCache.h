@@ -18,9 +18,6 @@ namespace ptvr::bench {
 // Bump when the reference renderer's output changes, so old caches are not reused.
 inline constexpr int kReferenceVersion = 1;
 
-// FNV-1a, 64 bit: deterministic across runs, builds and machines.
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
-
 struct FileIdentity {
   std::string path;  // absolute, normalised; empty for "no file"
   std::uintmax_t size = 0;

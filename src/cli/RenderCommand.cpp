@@ -8,6 +8,7 @@
 
 #include "cli/Commands.h"
 #include "cli/Options.h"
+#include "core/Clock.h"
 #include "core/Error.h"
 #include "image/ImageIO.h"
 #include "sort/Sorter.h"
@@ -72,12 +73,11 @@ Run addRenderCommand(CLI::App& app) {
   cmd->add_flag("--progress", *progress, "Show a progress bar (default: when stderr is a terminal)");
   return [cmd, view, out, progress]() -> int {
     if (!*cmd) return -1;
-    using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const TetMesh mesh = loadMesh(view->mesh, ArraysNeeded::Mapped);
     const Scene scene = makeScene(mesh, *view);
     const glm::dvec3 background = parseBackground(view->background);
-    const double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double loadSeconds = secondsSince(t0);
 
     RendererOptions ro = makeRendererOptions(*view);
     ro.progress = *progress || isatty(STDERR_FILENO);
@@ -87,7 +87,7 @@ Run addRenderCommand(CLI::App& app) {
 
     const auto t1 = Clock::now();
     writeImage(image, *out, glm::vec3(background));
-    const double writeSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
+    const double writeSeconds = secondsSince(t1);
     if (view->stats) {
       printStats(scene, view->renderer, stats, loadSeconds, writeSeconds);
       printViolations(scene, view->renderer, ro);

@@ -14,6 +14,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 #include "render/Counters.h"
 #include "gl/Bindings.h"
@@ -33,11 +34,6 @@
 namespace ptvr {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // An immutable buffer with dynamic updates, at least 16 bytes (0-sized storage is an error).
 GLBuffer makeBuffer(const void* data, std::size_t bytes, const char* label) {

@@ -11,7 +11,9 @@
 
 #include <zlib.h>
 
+#include "core/Clock.h"
 #include "core/Error.h"
+#include "core/Hash.h"
 #include "core/JoinNames.h"
 
 namespace ptvr {
@@ -20,28 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 // readMesh swaps VTK's global output window while it reads: one read at a time.
 TetMesh lockedRead(const std::string& path, const ReadOptions& options) {
   static std::mutex mutex;
   std::lock_guard lock(mutex);
   return readMesh(path, options);
-}
-
-// FNV-1a over 64-bit words (the tail byte-wise): fast enough to run on every step.
-std::uint64_t hashBytes(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
-  constexpr std::uint64_t kPrime = 1099511628211ull;
-  const auto* p = static_cast<const unsigned char*>(data);
-  std::size_t i = 0;
-  for (; i + 8 <= size; i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    h = (h ^ w) * kPrime;
-    h ^= h >> 29;
-  }
-  for (; i < size; ++i) h = (h ^ p[i]) * kPrime;
-  return h;
 }
 
 bool hasGlobChars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
@@ -560,9 +546,9 @@ TopologyKey topologyKey(const TetMesh& mesh) {
   TopologyKey k;
   k.vertices = mesh.vertexCount();
   k.cells = mesh.cellCount();
-  k.positionHash = hashBytes(&mesh.origin, sizeof mesh.origin);
-  k.positionHash = hashBytes(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3), k.positionHash);
-  k.cellHash = hashBytes(mesh.tets.data(), mesh.tets.size() * sizeof(Tet));
+  k.positionHash = fnv1aWords64(&mesh.origin, sizeof mesh.origin);
+  k.positionHash = fnv1aWords64(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3), k.positionHash);
+  k.cellHash = fnv1aWords64(mesh.tets.data(), mesh.tets.size() * sizeof(Tet));
   return k;
 }
 
@@ -849,7 +835,7 @@ StepData Series::loadStep(std::size_t k) const {
   } catch (const Error& e) {
     throw Error("Series::loadStep: " + stepLabel(*this, k) + ": " + e.what());
   }
-  d.decodeSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  d.decodeSeconds = secondsSince(t0);
   return d;
 }
 

@@ -8,18 +8,13 @@
 #include <mutex>
 #include <thread>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 #include "play/Prefetcher.h"
 
 namespace ptvr {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Hands frames to the sink, on a thread of its own or inline. Results go into the
 // report's records under `recordMutex`.

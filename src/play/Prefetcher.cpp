@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 
 namespace ptvr {
@@ -24,7 +25,7 @@ Prefetcher::~Prefetcher() {
 }
 
 PrefetchItem decodeStep(const Series& series, std::size_t step) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   PrefetchItem item;
   item.step = step;
   try {
@@ -32,7 +33,7 @@ PrefetchItem decodeStep(const Series& series, std::size_t step) {
   } catch (const std::exception& e) {
     item.error = e.what();
   }
-  item.decodeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  item.decodeSeconds = secondsSince(t0);
   return item;
 }
 

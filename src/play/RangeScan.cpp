@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 
 namespace ptvr {
 
 RangeScan scanSeriesRange(const Series& series, const std::vector<std::size_t>& steps,
                           const std::function<void(std::size_t, std::size_t)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   RangeScan scan;
   bool any = false;
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -28,7 +29,7 @@ RangeScan scanSeriesRange(const Series& series, const std::vector<std::size_t>& 
     }
     if (progress) progress(i + 1, steps.size());
   }
-  scan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  scan.seconds = secondsSince(t0);
   return scan;
 }
 

@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 #include "render/Counters.h"
 #include "reference/TetRayCaster.h"
@@ -17,10 +18,6 @@ namespace ptvr {
 namespace {
 
 constexpr int kTile = 16;
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Percentage of tiles done on stderr: redrawn in place on a terminal (at most ~10 times a
 // second), one line per 10% otherwise.
@@ -41,7 +38,7 @@ public:
       std::fprintf(stderr, "reference: %d%% (%d/%d tiles)\n", percent, done, total_);
     }
     lastPercent_ = percent;
-    last_ = std::chrono::steady_clock::now();
+    last_ = Clock::now();
   }
 
 private:
@@ -50,7 +47,7 @@ private:
   std::atomic<int> done_{0};
   std::mutex mutex_;
   int lastPercent_ = -1;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  Clock::time_point last_ = Clock::now();
 };
 
 }  // namespace
@@ -60,12 +57,12 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
   if (scene.width <= 0 || scene.height <= 0)
     throw Error("reference: image size " + std::to_string(scene.width) + "x" +
                 std::to_string(scene.height) + " is empty");
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const reference::TetRayCaster caster(*scene.mesh, scene.array, scene.tf,
                                        {scene.isoSurfaces, scene.light, scene.volume});
   stats.addPhase("prepare", secondsSince(t0));
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   ImageRGBA image(scene.width, scene.height);
   const int tilesX = (scene.width + kTile - 1) / kTile, tilesY = (scene.height + kTile - 1) / kTile;
   const int tiles = tilesX * tilesY;

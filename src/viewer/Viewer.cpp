@@ -17,6 +17,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "core/Clock.h"
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "gl/WindowContext.h"
@@ -35,11 +36,6 @@
 namespace ptvr::viewer {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // A camera move counts as "in progress" this long after the last mouse motion or wheel
 // step; afterwards the reduced-resolution image is refined.

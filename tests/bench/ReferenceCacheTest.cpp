@@ -25,13 +25,6 @@ Scene scene() {
 
 }  // namespace
 
-TEST(BenchReferenceCacheTest, Fnv1aMatchesPublishedVectors) {
-  // The FNV-1a 64 test vectors of Fowler, Noll and Vo.
-  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);
-  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
-  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
-}
-
 TEST(BenchReferenceCacheTest, HashIsStableAndHex) {
   const std::string h = referenceHash(inputs(), scene());
   EXPECT_EQ(h.size(), 16u);

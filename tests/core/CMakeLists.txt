@@ -6,3 +6,4 @@ ptvr_add_test(ptvr_core_tet_mesh_test LABELS cpu SOURCES TetMeshTest.cpp LIBS pt
 ptvr_add_test(ptvr_core_iso_surface_test LABELS cpu SOURCES IsoSurfaceTest.cpp LIBS ptvr_core)
 ptvr_add_test(ptvr_core_vertex_gradients_test LABELS cpu SOURCES VertexGradientsTest.cpp
   LIBS ptvr_core)
+ptvr_add_test(ptvr_core_hash_test LABELS cpu SOURCES HashTest.cpp LIBS ptvr_core)
