@@ -352,9 +352,9 @@ SceneResult runPlaybackScene(const BenchScene& bs, const std::vector<BenchMode>&
   try {
     opened.emplace(Series::open(bs.series, so));
     // The scene of the base step, as `ptvr play` makes it (its TF fitted to that step).
-    cli::ViewOptions v = bs.view;
+    scene::ViewOptions v = bs.view;
     v.mesh.array.clear();
-    scene = cli::makeScene(opened->base(), v);
+    scene = scene::makeScene(opened->base(), v);
     last = opened->size() - 1;
     StepData d = opened->loadStep(last);
     if (d.mesh) {
@@ -473,8 +473,8 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
     TetMesh mesh;
     Scene scene;
     try {
-      mesh = cli::loadMesh(bs.view.mesh, cli::ArraysNeeded::Mapped);
-      scene = cli::makeScene(mesh, bs.view);
+      mesh = scene::loadMesh(bs.view.mesh, scene::ArraysNeeded::Mapped);
+      scene = scene::makeScene(mesh, bs.view);
     } catch (const Error& e) {
       throw Error("bench: scene '" + bs.name + "': " + e.what());
     }

@@ -9,7 +9,7 @@
 //         "q": "${shared}/bluntfin/bluntfinq.bin", "array": "Density" } ] }
 //
 // A bare list of scenes is accepted too. Scene keys, with the CLI option each fills
-// (cli::ViewOptions, turned into a Scene by cli::makeScene like `ptvr render` does):
+// (scene::ViewOptions, turned into a Scene by scene::makeScene like `ptvr render` does):
 //   name (required, unique), mesh (required), q, format, array, time_step,
 //   tf, scalar_range [lo,hi], unit_distance, size [w,h],
 //   azimuth, elevation, zoom, parallel, parallel_scale, camera_position [x,y,z],
@@ -39,13 +39,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/Options.h"
+#include "scene/ViewOptions.h"
 
 namespace ptvr::bench {
 
 struct BenchScene {
   std::string name;
-  cli::ViewOptions view;  // mesh paths resolved; renderer fields unused
+  scene::ViewOptions view;  // mesh paths resolved; renderer fields unused
   std::string modes;      // globs over mode names; "" = every selected mode
   // Playback scenario (issue #8): the series spec (view.mesh.path is then empty;
   // view.mesh.qFile, format and array are the series' options).

@@ -1,9 +1,8 @@
-# The options every render-like front end shares (render, bench, later play and view):
-# a library of its own so that bench builds scenes exactly as `ptvr render` does.
+# The shared options (ptvr_scene) as CLI11 options, for every render-like command.
 add_library(ptvr_cli_options STATIC Options.cpp)
 target_include_directories(ptvr_cli_options PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_cli_options PUBLIC ptvr_io ptvr_render ptvr_sort ptvr_core CLI11::CLI11
-  PRIVATE ptvr_warnings)
+target_link_libraries(ptvr_cli_options PUBLIC ptvr_scene ptvr_io ptvr_render ptvr_sort ptvr_core
+  CLI11::CLI11 PRIVATE ptvr_warnings)
 
 # The `ptvr` command: thin mains over the libraries.
 add_executable(ptvr main.cpp InfoCommand.cpp RenderCommand.cpp ConvertCommand.cpp

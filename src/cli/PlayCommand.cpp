@@ -116,7 +116,7 @@ Run addPlayCommand(CLI::App& app) {
       "Play a time series to numbered images: a .pvd collection, numbered files (run_%04d.vtu or "
       "run_0000.vtu), or one file with an array per step (--array 'temp_*'). Steps are decoded "
       "ahead on a reader thread; when the mesh stays the same only the scalars are uploaded");
-  auto view = std::make_shared<ViewOptions>();
+  auto view = std::make_shared<scene::ViewOptions>();
   auto opt = std::make_shared<PlayOptions>();
   addViewOptions(*cmd, *view);
   // The positional argument addMeshOptions named "mesh" is the series here.
@@ -169,7 +169,7 @@ Run addPlayCommand(CLI::App& app) {
       throw Error("--time-step: ptvr play plays the steps of the series; select them with --range");
     const bool tty = isatty(STDERR_FILENO);
 
-    const Series series = Series::open(view->mesh.path, seriesOptions(view->mesh));
+    const Series series = Series::open(view->mesh.path, scene::seriesOptions(view->mesh));
     for (const auto& n : series.notes()) std::cerr << "ptvr play: note: " << n << "\n";
 
     const auto [lo, hi] = parseRange(opt->range, series.size());
@@ -188,11 +188,11 @@ Run addPlayCommand(CLI::App& app) {
     }
 
     // The scene of the base step: camera, TF, iso-surfaces, size. The base holds one array.
-    ViewOptions v = *view;
+    scene::ViewOptions v = *view;
     v.mesh.array.clear();
-    Scene scene = makeScene(series.base(), v);
-    checkTfRange(opt->tfRange, view->tf);
-    const glm::vec3 background(parseBackground(view->background));
+    Scene scene = scene::makeScene(series.base(), v);
+    scene::checkTfRange(opt->tfRange, view->tf);
+    const glm::vec3 background(scene::parseBackground(view->background));
 
     std::future<RangeScan> scan;
     if (opt->tfRange == "global")
@@ -204,7 +204,7 @@ Run addPlayCommand(CLI::App& app) {
         });
       });
 
-    RendererOptions ro = makeRendererOptions(*view);
+    RendererOptions ro = scene::makeRendererOptions(*view);
     auto renderer = RendererRegistry::instance().create(view->renderer, ro);
 
     PlayerConfig config;

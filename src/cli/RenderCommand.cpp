@@ -65,7 +65,7 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
 Run addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a mesh to an image (PNG: 8-bit over the "
                                            "background; EXR: float premultiplied RGBA)");
-  auto view = std::make_shared<ViewOptions>();
+  auto view = std::make_shared<scene::ViewOptions>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
   addViewOptions(*cmd, *view);
@@ -74,12 +74,12 @@ Run addRenderCommand(CLI::App& app) {
   return [cmd, view, out, progress]() -> int {
     if (!*cmd) return -1;
     const auto t0 = Clock::now();
-    const TetMesh mesh = loadMesh(view->mesh, ArraysNeeded::Mapped);
-    const Scene scene = makeScene(mesh, *view);
-    const glm::dvec3 background = parseBackground(view->background);
+    const TetMesh mesh = scene::loadMesh(view->mesh, scene::ArraysNeeded::Mapped);
+    const Scene scene = scene::makeScene(mesh, *view);
+    const glm::dvec3 background = scene::parseBackground(view->background);
     const double loadSeconds = secondsSince(t0);
 
-    RendererOptions ro = makeRendererOptions(*view);
+    RendererOptions ro = scene::makeRendererOptions(*view);
     ro.progress = *progress || isatty(STDERR_FILENO);
     auto renderer = RendererRegistry::instance().create(view->renderer, ro);
     FrameStats stats;

@@ -52,7 +52,7 @@ bool hasNumberedSibling(const std::filesystem::path& file) {
 // Whether the input names a series (opened as one, which reads its first step): a .pvd,
 // a printf pattern, an array glob, or a file with numbered siblings. Anything else is
 // one mesh, read with every array (the panel switches between them) and --time-step.
-bool maybeSeries(const MeshOptions& m) {
+bool maybeSeries(const scene::MeshOptions& m) {
   namespace fs = std::filesystem;
   const std::string ext = fs::path(m.path).extension().string();
   if (ext == ".pvd" || ext == ".PVD") return true;
@@ -76,7 +76,7 @@ Run addViewCommand(CLI::App& app) {
               "panel; each frame is rendered by --renderer exactly as `ptvr render` would. Also "
               "plays a time series, given as to `ptvr play` (a .pvd, numbered files, or one file "
               "with --array GLOB), with play/pause, step and scrub controls");
-  auto view = std::make_shared<ViewOptions>();
+  auto view = std::make_shared<scene::ViewOptions>();
   auto o = std::make_shared<ViewCommandOptions>();
   addViewOptions(*cmd, *view);
   if (auto* mesh = cmd->get_option_no_throw("mesh"))
@@ -108,34 +108,34 @@ Run addViewCommand(CLI::App& app) {
     viewer::ViewerConfig config;
     std::optional<Series> series;
     if (maybeSeries(view->mesh)) {
-      series.emplace(Series::open(view->mesh.path, seriesOptions(view->mesh)));
+      series.emplace(Series::open(view->mesh.path, scene::seriesOptions(view->mesh)));
       // One file that is no collection: read it as a mesh (every array, --time-step).
       if (series->size() == 1 && series->kind() == Series::Kind::Single) series.reset();
     }
     std::optional<TetMesh> mesh;
-    ViewOptions v = *view;
+    scene::ViewOptions v = *view;
     if (series) {
       if (view->mesh.timeStep != 0)
         throw Error("--time-step: a series is played by its steps; go to one with the panel or `step K`");
       for (const auto& n : series->notes()) std::cerr << "ptvr view: note: " << n << "\n";
-      checkTfRange(o->tfRange, view->tf);
+      scene::checkTfRange(o->tfRange, view->tf);
       v.mesh.array.clear();  // the base holds the one mapped array
       config.series = &*series;
       config.tfRange = o->tfRange;
       config.title = series->spec() + " (" + std::to_string(series->size()) + " steps)";
     } else {
-      mesh.emplace(loadMesh(view->mesh, ArraysNeeded::All));
+      mesh.emplace(scene::loadMesh(view->mesh, scene::ArraysNeeded::All));
       config.title = view->mesh.path;
     }
     const TetMesh& shown = series ? series->base() : *mesh;
-    config.start = makeScene(shown, v);
-    ViewOptions defaults = v;
-    defaults.camera = CameraOptions{};
-    config.defaultCamera = makeScene(shown, defaults).camera;
+    config.start = scene::makeScene(shown, v);
+    scene::ViewOptions defaults = v;
+    defaults.camera = scene::CameraOptions{};
+    config.defaultCamera = scene::makeScene(shown, defaults).camera;
     config.tfName = view->tf.tf;
     config.renderer = view->renderer;
-    config.rendererOptions = makeRendererOptions(*view);
-    config.background = glm::vec3(parseBackground(view->background));
+    config.rendererOptions = scene::makeRendererOptions(*view);
+    config.background = glm::vec3(scene::parseBackground(view->background));
     config.interactiveScale = o->interactiveScale;
     config.scriptPath = o->script;
     config.cameraOut = o->cameraOut;
