@@ -74,9 +74,9 @@ float haptEndScalar(int f, vec3 p) {
 }
 #endif
 
-// Of the two cells sharing a face (hapt.geom: planes that are exact negatives), the one
-// that owns a ray lying in the face plane: the first non-zero component of its normal
-// is positive.
+// Of the two cells sharing a face (hapt_geom_common.glsl: planes that are exact
+// negatives), the one that owns a ray lying in the face plane: the first non-zero
+// component of its normal is positive.
 bool haptOwnsPlane(vec3 n) {
   return n.x > 0.0 || (n.x == 0.0 && (n.y > 0.0 || (n.y == 0.0 && n.z > 0.0)));
 }

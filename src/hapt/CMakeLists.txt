@@ -9,7 +9,8 @@ target_include_directories(ptvr_hapt_math PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_hapt_math PUBLIC ptvr_core glm::glm PRIVATE OpenMP::OpenMP_CXX
   ptvr_warnings)
 
-# The GL renderer: one draw call per frame (shaders/hapt.vert, hapt.geom, hapt.frag).
+# The GL renderer: one draw call per frame (shaders/hapt.vert,
+# hapt_exact.geom or hapt_fan.geom, hapt.frag).
 add_library(ptvr_hapt STATIC HaptRenderer.cpp)
 target_include_directories(ptvr_hapt PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_hapt_math PRIVATE ptvr_gl ptvr_sort

@@ -170,7 +170,8 @@ struct HaptRenderer::Gpu {
     if (it != programs.end()) return it->second;
     ProgramDesc desc;
     desc.vertex = "hapt.vert";
-    desc.geometry = "hapt.geom";
+    // One geometry stage per interpolation mode, sharing hapt_geom_common.glsl.
+    desc.geometry = exact ? "hapt_exact.geom" : "hapt_fan.geom";
     desc.fragment = "hapt.frag";
     desc.defines = {"HAPT_NODE_COUNT " + std::to_string(variant.nodeCount)};
     if (variant.isoCount > 0) desc.defines.push_back("HAPT_ISO_COUNT " + std::to_string(variant.isoCount));

@@ -3,7 +3,7 @@
 // (Maximo, Marroquim & Farias, EuroVis 2010), with exact segments.
 //   sort (sort/Sorter.h, RendererOptions::sorter, default "radix")
 //   → vertex stage: one point per tet in sorted order            (shaders/hapt.vert)
-//   → geometry stage: classify and emit the 1–4 triangle fan      (shaders/hapt.geom)
+//   → geometry stage: classify and emit the 1–4 triangle fan      (shaders/hapt_*.geom)
 //   → fragment stage: split at TF breakpoints, partial
 //     pre-integration, premultiplied back-to-front `over`         (shaders/hapt.frag)
 //   → RGBA32F framebuffer → readback.

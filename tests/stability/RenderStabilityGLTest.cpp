@@ -348,15 +348,15 @@ TEST_P(RenderStabilityGLTest, NoPoppingBetweenNearbyViews) {
 }
 
 // The default exact mode on a Kuhn grid seen exactly along an axis (issue-7 report: it
-// failed, measured 64², egl/llvmpipe: perspective along +z, two views 1e-6° apart differed
-// by 0.108; parallel along +x, pixels on the image diagonal were 0.895 off the
+// failed, measured 64², egl/llvmpipe: perspective along +z, two views 1e-6° apart
+// differed by 0.108; parallel along +x, pixels on the image diagonal were 0.895 off the
 // reference). Fixed in the shaders: planes shared exactly by neighbours and a tie-break
-// for rays in a face plane (hapt.geom setExactCell, hapt.frag haptOwnsPlane), rays within
-// 1e-6 rad of a plane taken as parallel to it (hapt.frag), silhouettes grown by 1/32
-// pixel (hapt.geom). Measured since: popping max 2.4e-7 (both views); vs the reference
-// max 2.2e-4 mean 1.3e-6 (perspective: the reference's own 1e-4-level quadrature),
-// max 3.0e-7 (parallel). The bounds below are NoPoppingBetweenNearbyViews's and the
-// exact mode's usual 3e-3 / 2e-4 against the reference.
+// for rays in a face plane (hapt_geom_common.glsl setExactCell, hapt.frag haptOwnsPlane),
+// rays within 1e-6 rad of a plane taken as parallel to it (hapt.frag), silhouettes grown
+// by 1/32 pixel (hapt_exact.geom). Measured since: popping max 2.4e-7 (both views); vs
+// the reference max 2.2e-4 mean 1.3e-6 (perspective: the reference's own 1e-4-level
+// quadrature), max 3.0e-7 (parallel). The bounds below are NoPoppingBetweenNearbyViews's
+// and the exact mode's usual 3e-3 / 2e-4 against the reference.
 TEST_P(RenderStabilityGLTest, ExactModeOnAxisViews) {
   const TetMesh grid = ptvr::testing::kuhnGrid(4, 4, 4, 0.25);
   const TransferFunction tf({{0, {1, 0, 0}, 0.5}, {1, {0, 0, 1}, 4}});

@@ -1,31 +1,17 @@
-#version 450 core
-// HAPT geometry stage (Maximo et al. 2010): fetch the tetrahedron, project and classify
-// it (Shirley–Tuchman, hapt_classify.glsl) and emit triangles.
+// The HAPT geometry stages' shared part (Maximo et al. 2010): the interface, fetching a
+// tetrahedron into eye space, its face planes and linear scalar (the exact path, which the
+// fan also takes for cells crossing the near plane), and the near-clipped rectangle.
+// Included by hapt_exact.geom ("--interp exact", HAPT_EXACT) and hapt_fan.geom ("--interp
+// hapt"), each with its own main(). The fan's outputs are declared under #ifndef
+// HAPT_EXACT, the define hapt.frag reads too.
 //
-// Default ("--interp hapt"): the fan of 1–4 triangles around the thick vertex; the thick
-// vertex carries (front scalar, back scalar, thickness), the silhouette corners (s, s, 0),
-// interpolated linearly in screen space: exact under orthographic projection, an
-// approximation under perspective.
-//
-// HAPT_EXACT ("--interp exact"): only the projected silhouette (1 or 2 triangles), with
-// the tet's four eye-space face planes and its scalar as a linear function of eye-space
-// position passed flat; the fragment stage clips its own ray against the planes, so the
-// segment is exact under perspective and at silhouette edges. The silhouette corners are
-// emitted on one depth plane (their screen positions are all that matters), so cells
-// that cross the near plane are not clipped away; cells with a vertex behind the eye
-// emit the screen rectangle of their near-clipped part instead. In hapt mode, cells that
-// cross the near plane take that same exact path (gExact = 1): never dropped.
 // Exact mode is watertight on knife-edge views (axis-aligned grids; tests/stability):
 //  - the cell's vertices are taken in ascending global index and each face plane is
 //    built from its three vertices in that order, then negated as a whole to face
 //    inwards, so two cells sharing a face get planes that are exact negatives: a ray
 //    leaves one exactly where it enters the other (hapt.frag breaks the tie of a ray
 //    lying in the plane so that exactly one of the two owns it);
-//  - the silhouette is grown outward by HAPT_SILHOUETTE_GROW pixels, so a pixel centre on
-//    an edge shared by two silhouettes (a T-junction, or an edge-on face whose ray the
-//    rasteriser gives to the cell that does not own it) reaches both cells; the
-//    fragment's ray clip decides coverage exactly, so the margin costs only a few
-//    discarded fragments along the silhouettes.
+//  - the silhouette is grown outward by a fraction of a pixel (hapt_exact.geom).
 //
 // Iso-surfaces (HAPT_ISO_COUNT > 0, hapt_iso.glsl): cells whose scalar range holds an
 // iso-value are drawn even when transparent, and the vertex gradients (eye space) go to
@@ -79,11 +65,6 @@ uniform float uFar;
 uniform vec2 uRayScale;  // eye-space ray xy per pixel (hapt.frag)
 
 flat in uint vTet[];
-
-// Outward margin of the exact mode's silhouettes, in pixels: well above the rasteriser's
-// vertex snapping (1/256 px on llvmpipe) and the ray's rounding, small enough that the
-// extra fragments are few.
-const float HAPT_SILHOUETTE_GROW = 1.0 / 32.0;
 
 // The exact path's flat outputs (also used by "--interp hapt" for cells that cross the
 // near plane, whose fan would be clipped by GL).
@@ -237,145 +218,3 @@ void fetchCell(out vec3 eye[4], out float s[4]) {
   exactConstantFaces = 0u;
 #endif
 }
-
-// Outward normal of the silhouette edge a → b (pixel space; `side` the polygon's
-// orientation), 0 for an edge of no length.
-vec2 haptEdgeNormal(vec2 a, vec2 b, float side) {
-  vec2 e = b - a;
-  float l = length(e);
-  return l > 0.0 ? (side / l) * vec2(e.y, -e.x) : vec2(0.0);
-}
-
-// Moves a corner so that both its edges (outward normals m, n) move out by 1: the miter
-// (m + n)/(1 + m·n), its length capped near 3 at sharp corners. An edge of no length
-// (normal 0) leaves the corner on the other edge's normal.
-vec2 haptMiter(vec2 m, vec2 n) { return (m + n) / max(1.0 + dot(m, n), 0.25); }
-
-// Emits the convex silhouette q[0..3] (ray space: eye xy / depth, or eye xy when
-// parallel; a triangle when !quad, q[3] = q[2]) grown outward by HAPT_SILHOUETTE_GROW
-// pixels.
-void emitGrownSilhouette(vec2 q[4], bool quad) {
-  vec2 pixel = abs(uRayScale);
-  vec2 p[4];
-  for (int i = 0; i < 4; ++i) p[i] = q[i] / pixel;
-  float area = (p[0].x - p[2].x) * (p[1].y - p[3].y) - (p[1].x - p[3].x) * (p[0].y - p[2].y);
-  if (!quad) area = haptOrient(p[0], p[1], p[2]);
-  float side = area < 0.0 ? -1.0 : 1.0;
-  vec2 n01 = haptEdgeNormal(p[0], p[1], side), n12 = haptEdgeNormal(p[1], p[2], side);
-  vec2 n23 = haptEdgeNormal(p[2], p[3], side), n30 = haptEdgeNormal(p[3], p[0], side);
-  if (!quad) n23 = n30 = haptEdgeNormal(p[2], p[0], side);
-  float grow = HAPT_SILHOUETTE_GROW;
-  q[0] += grow * pixel * haptMiter(n30, n01);
-  q[1] += grow * pixel * haptMiter(n01, n12);
-  q[2] += grow * pixel * haptMiter(n12, n23);
-  emitOnRay(vec3(q[0], -1.0));
-  emitOnRay(vec3(q[1], -1.0));
-  if (quad) {  // convex quad q0 q1 q2 q3 as the strip q0 q1 q3 q2
-    q[3] += grow * pixel * haptMiter(n23, n30);
-    emitOnRay(vec3(q[3], -1.0));
-  }
-  emitOnRay(vec3(q[2], -1.0));
-  EndPrimitive();
-}
-
-#ifdef HAPT_EXACT
-void main() {
-  vec3 eye[4];
-  float s[4];
-  fetchCell(eye, s);
-  bool behind = false;
-  for (int k = 0; k < 4; ++k) behind = behind || (kPerspective && -eye[k].z < 0.5 * uNear);
-  if (!setExactCell(eye, s)) return;
-  if (behind) {
-    emitNearClipped(eye);
-    return;
-  }
-  HaptProjection r = haptClassify(eye, s, kPerspective);
-  if (r.kind == 0) return;
-  // The silhouette: the fan's outer corners in order (3 or 4 of them), in ray space.
-  int corners = r.kind == 4 ? 4 : 3;
-  int c[4] = int[4](0, 0, 0, 0);
-  if (r.kind == 1) {  // X coincides with the corner it replaces
-    c[0] = r.tri[0].x; c[1] = r.tri[0].y;
-  } else {
-    for (int i = 0; i < corners; ++i) c[i] = r.tri[i].x;
-  }
-  if (r.kind == 2) c[2] = r.tri[1].y;  // corners minus[1], zero, minus[0]
-  vec2 q[4];
-  if (r.kind == 1) {
-    q[0] = r.thick; q[1] = r.p[c[0]]; q[2] = r.p[c[1]];
-  } else {
-    for (int i = 0; i < 3; ++i) q[i] = r.p[c[i]];
-  }
-  q[3] = corners == 4 ? r.p[c[3]] : q[2];
-  emitGrownSilhouette(q, corners == 4);
-}
-
-#else
-#if HAPT_ISO_NORMALS
-// The vertex gradients' linear interpolant at p (a point in or on the cell); the cell's
-// mean gradient when the cell is flat.
-vec3 gradientAt(vec3 eye[4], vec3 p) {
-  mat3 e = mat3(eye[1] - eye[0], eye[2] - eye[0], eye[3] - eye[0]);
-  float det = determinant(e);
-  float scale = max(max(length(e[0]), length(e[1])), length(e[2]));
-  if (!(abs(det) > 1e-7 * scale * scale * scale))
-    return 0.25 * (cellGradient[0] + cellGradient[1] + cellGradient[2] + cellGradient[3]);
-  vec3 w = inverse(e) * (p - eye[0]);
-  return (1.0 - w.x - w.y - w.z) * cellGradient[0] + w.x * cellGradient[1] +
-         w.y * cellGradient[2] + w.z * cellGradient[3];
-}
-
-// The iso outputs of the next vertex: gradient and eye z at the front and back.
-void setIsoVertex(vec3 front, vec3 back, float frontZ, float backZ) {
-  gGradientFront = front;
-  gGradientBack = back;
-  gDepth = vec2(frontZ, backZ);
-}
-#endif
-
-void emitVertex(vec3 eye, vec3 segment) {
-  gl_Position = uProjection * vec4(eye, 1.0);
-  writeCellOutputs();
-  gExact = 0u;
-  gSegment = segment;
-  EmitVertex();
-}
-
-void main() {
-  vec3 eye[4];
-  float s[4];
-  fetchCell(eye, s);
-  for (int f = 0; f < 4; ++f) cellPlane[f] = vec4(0.0);
-  cellScalar = vec4(0.0);
-  bool crossesNear = false;
-  for (int k = 0; k < 4; ++k) crossesNear = crossesNear || -eye[k].z < uNear;
-  if (crossesNear) {
-    // GL would clip the fan at the near plane and lose the part of the cell in front of
-    // it: these few cells take the exact path instead (the fragment clips its own ray).
-    if (setExactCell(eye, s)) emitNearClipped(eye);
-    return;
-  }
-  HaptProjection r = haptClassify(eye, s, kPerspective);
-  vec3 thick = vec3(r.frontScalar, r.backScalar, r.thickness);
-#if HAPT_ISO_NORMALS
-  vec3 frontGradient = gradientAt(eye, r.front), backGradient = gradientAt(eye, r.back);
-#endif
-  for (int i = 0; i < r.kind; ++i) {
-    int a = r.tri[i].x, b = r.tri[i].y;
-#if HAPT_ISO_NORMALS
-    setIsoVertex(frontGradient, backGradient, r.front.z, r.back.z);
-#endif
-    emitVertex(r.front, thick);
-#if HAPT_ISO_NORMALS
-    setIsoVertex(cellGradient[a], cellGradient[a], eye[a].z, eye[a].z);
-#endif
-    emitVertex(eye[a], vec3(s[a], s[a], 0.0));
-#if HAPT_ISO_NORMALS
-    setIsoVertex(cellGradient[b], cellGradient[b], eye[b].z, eye[b].z);
-#endif
-    emitVertex(eye[b], vec3(s[b], s[b], 0.0));
-    EndPrimitive();
-  }
-}
-#endif
