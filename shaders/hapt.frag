@@ -5,7 +5,7 @@
 // is integrated exactly by partial pre-integration (Moreland & Angel 2004), or by the
 // average-τ approximation (HAPT_INTEGRATE_LINEAR). Pieces are composited front to back;
 // the result is premultiplied for back-to-front `over` blending (ONE, ONE_MINUS_SRC_ALPHA).
-// Mirrors ptvr::ppi::integrateSegment (src/hapt/SegmentIntegration.cpp).
+// Mirrors ptvr::ppi::integrateSegment (src/integration/SegmentIntegration.cpp).
 //
 // Iso-surfaces (HAPT_ISO_COUNT > 0): the segment also stops at every iso-value it
 // crosses (isoCrossed's half-open rule), in ray order, and the shaded surface

@@ -1,6 +1,6 @@
 // The classic pre-integration table: one trilinear fetch gives the premultiplied colour
 // and opacity of a segment from its front scalar, back scalar and length. Mirrors
-// ptvr::ppi::PreintegrationTable::lookup (src/hapt/PreintegrationTable.{h,cpp}), which
+// ptvr::ppi::PreintegrationTable::lookup (src/integration/PreintegrationTable.{h,cpp}), which
 // also documents the axes and builds the table (an RGBA32F 3D texture: x = s_front,
 // y = s_back, z = length axis; linear filtering, clamp to edge).
 //

@@ -1,5 +1,5 @@
 // Partial pre-integration (Moreland & Angel 2004): Ψ(a, b) and one linear segment.
-// Mirrors ptvr::ppi::psiFloat and its helpers in src/hapt/PartialPreintegration.cpp
+// Mirrors ptvr::ppi::psiFloat and its helpers in src/integration/PartialPreintegration.cpp
 // operation for operation; tests/hapt/HaptShaderGLTest.cpp runs both on one table of
 // inputs. Read the derivation there.
 

@@ -1,6 +1,6 @@
 // The transfer function as the HAPT geometry and fragment stages read it: piecewise
 // linear (rgb, τ) over sorted nodes. Mirrors ptvr::TransferFunction's evaluation as used
-// by ptvr::ppi::integrateSegment (src/hapt/SegmentIntegration.cpp).
+// by ptvr::ppi::integrateSegment (src/integration/SegmentIntegration.cpp).
 
 // The transfer function's node count is part of the variant: small tables are scanned
 // with unrolled loops whose UBO reads are uniform (on llvmpipe a per-lane dynamic index

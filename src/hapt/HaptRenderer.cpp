@@ -24,10 +24,10 @@
 #include "gl/Handles.h"
 #include "gl/Program.h"
 #include "gl/BufferLimits.h"
-#include "hapt/EmptySpaceCulling.h"
-#include "hapt/FrustumCulling.h"
-#include "hapt/PartialPreintegration.h"
-#include "hapt/PreintegrationTable.h"
+#include "culling/EmptySpaceCulling.h"
+#include "culling/FrustumCulling.h"
+#include "integration/PartialPreintegration.h"
+#include "integration/PreintegrationTable.h"
 #include "sort/Sorter.h"
 #include "sort/SorterRegistry.h"
 
@@ -378,7 +378,7 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     if (drawCount < mesh.cellCount()) subset = gpu.visible;
   }
   const std::size_t emptyCulled = mesh.cellCount() - drawCount;
-  // Frustum culling of cell blocks (hapt/FrustumCulling.h), per view: O(blocks), plus
+  // Frustum culling of cell blocks (culling/FrustumCulling.h), per view: O(blocks), plus
   // O(cells kept) when some block is outside.
   const glm::dmat4 modelView =
       scene.camera.viewMatrix() * glm::translate(glm::dmat4(1.0), mesh.origin);

@@ -14,14 +14,14 @@
 // glOrderBuffer() is the order SSBO, and nothing is read back or uploaded; the others'
 // SortResult::order is uploaded each frame.
 //
-// Empty-space culling (HaptConfig::cull, on by default; hapt/EmptySpaceCulling.h): cells
+// Empty-space culling (HaptConfig::cull, on by default; culling/EmptySpaceCulling.h): cells
 // whose scalar range has zero opacity everywhere are left out before the sort and the
 // draw. The per-cell min/max is computed once per mesh and array, the visible list once
 // per opacity curve (node x and opacity; colour and unit distance do not matter), nothing
 // per view. Only the visible cells are sorted (Sorter::sort with the subset) and drawn.
 // The removed cells contribute nothing, so the image is the same; MPVONC treats them as
 // absent (their faces become boundary), see MpvoncSorter's note on subsets.
-// Frustum culling (same switch; hapt/FrustumCulling.h): per view, blocks of 256 cells
+// Frustum culling (same switch; culling/FrustumCulling.h): per view, blocks of 256 cells
 // (Morton order of centroids) whose bounding box lies outside the view frustum are left
 // out of the sort and the draw too; a whole-mesh view loses nothing and pays O(blocks).
 // No re-sort when nothing changed: while the SortView (eye, direction, parallel), the
@@ -71,7 +71,7 @@ enum class HaptIntegration {
   PsiTable,  // partial pre-integration, Ψ from a 512² table texture (HAPT_PSI_TABLE)
   Linear,    // average τ over the piece (HAPT_INTEGRATE_LINEAR)
   Preint,    // the classic (s_f, s_b, l) pre-integration table of the scene's transfer
-             // function, one 3D fetch per segment (HAPT_PREINT_TABLE; hapt/PreintegrationTable.h)
+             // function, one 3D fetch per segment (HAPT_PREINT_TABLE; integration/PreintegrationTable.h)
 };
 
 struct HaptConfig {

@@ -15,7 +15,7 @@
 #include "gl/Bindings.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 #include "hapt/ProjectionClass.h"
 
 namespace ptvr {

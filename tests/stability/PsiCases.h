@@ -13,8 +13,8 @@
 
 namespace ptvr::stability {
 
-// The inputs' documented caps (src/hapt/PartialPreintegration.h): larger values count as
-// the cap.
+// The inputs' documented caps (src/integration/PartialPreintegration.h): larger values
+// count as the cap.
 constexpr double kDoubleCap = 1e300;
 constexpr double kFloatCap = 1e37;
 

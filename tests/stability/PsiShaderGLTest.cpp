@@ -19,7 +19,7 @@
 #include "gl/Bindings.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 #include "stability/PsiCases.h"
 
 namespace ptvr::stability {

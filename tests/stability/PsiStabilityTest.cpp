@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 #include "stability/PsiCases.h"
 
 namespace ptvr::stability {

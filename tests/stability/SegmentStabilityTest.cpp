@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hapt/SegmentIntegration.h"
+#include "integration/SegmentIntegration.h"
 #include "stability/PsiReference.h"
 
 namespace ptvr::stability {

@@ -1,4 +1,4 @@
-#include "hapt/PreintegrationTable.h"
+#include "integration/PreintegrationTable.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <omp.h>
 
 #include "core/Error.h"
-#include "hapt/SegmentIntegration.h"
+#include "integration/SegmentIntegration.h"
 
 namespace ptvr::ppi {
 

@@ -1,4 +1,4 @@
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "hapt/EmptySpaceCulling.h"
+#include "culling/EmptySpaceCulling.h"
 
 #include <algorithm>
 #include <iterator>

@@ -1,6 +1,6 @@
 // Ψ against numerical quadrature in long double, limits and closed forms; the special
 // functions against independent long-double evaluations; the table's error.
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 #include "reference/SegmentIntegral.h"
 
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "hapt/EmptySpaceCulling.h"
+#include "culling/EmptySpaceCulling.h"
 
 namespace ptvr {
 namespace {

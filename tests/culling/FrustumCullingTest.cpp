@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/Camera.h"
-#include "hapt/FrustumCulling.h"
+#include "culling/FrustumCulling.h"
 #include "sort/testing/SyntheticMeshes.h"
 
 using namespace ptvr;

@@ -1,4 +1,4 @@
-#include "hapt/FrustumCulling.h"
+#include "culling/FrustumCulling.h"
 
 #include <algorithm>
 #include <numeric>

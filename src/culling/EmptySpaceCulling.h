@@ -1,10 +1,11 @@
 #pragma once
-// Empty-space culling for the HAPT renderer, GL-free: a cell whose scalar range [lo, hi]
-// has zero opacity everywhere under the transfer function contributes nothing to the
-// image (its emission is weighted by τ and its transmittance is 1), so it can be left out
-// before sorting and drawing. The per-cell ranges depend on the mesh and the array only;
-// the visible list on the ranges and the transfer function's opacity curve only (not on
-// colour, unit distance or the view), so a view change costs nothing here.
+// Empty-space culling, GL-free (stages/VisibleSet.h applies it per frame): a cell whose
+// scalar range [lo, hi] has zero opacity everywhere under the transfer function
+// contributes nothing to the image (its emission is weighted by τ and its transmittance
+// is 1), so it can be left out before sorting and drawing. The per-cell ranges depend on
+// the mesh and the array only; the visible list on the ranges and the transfer function's
+// opacity curve only (not on colour, unit distance or the view), so a view change costs
+// nothing here.
 //
 // The culled cells never reach the GPU: culling spares them the sort, the order upload,
 // the geometry stage, rasterisation and their fragments. With culling off (`--cull off`)

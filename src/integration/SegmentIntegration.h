@@ -8,7 +8,7 @@
 //
 // This is the CPU mirror of the fragment stage of shaders/hapt.frag.
 #include "core/TransferFunction.h"
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 
 namespace ptvr::ppi {
 

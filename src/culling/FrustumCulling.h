@@ -1,11 +1,11 @@
 #pragma once
-// Frustum culling of blocks of cells for the HAPT renderer, GL-free. Cells are grouped
-// once per mesh into spatially compact blocks (by the Morton order of their centroids),
-// each with a bounding box; per view, a block whose box lies entirely outside one of the
-// six clip planes is left out, cells and all, before the sort and the draw. A cell outside
-// the view frustum contributes nothing: the draw clips every ray to [near, far] and to the
-// viewport, so the image does not change, and zoomed-in views no longer pay the sort and
-// the geometry stage for what is off screen.
+// Frustum culling of blocks of cells, GL-free (stages/VisibleSet.h applies it per view).
+// Cells are grouped once per mesh into spatially compact blocks (by the Morton order of
+// their centroids), each with a bounding box; per view, a block whose box lies entirely
+// outside one of the six clip planes is left out, cells and all, before the sort and the
+// draw. A cell outside the view frustum contributes nothing: the draw clips every ray to
+// [near, far] and to the viewport, so the image does not change, and zoomed-in views no
+// longer pay the sort and the geometry stage for what is off screen.
 //
 // Per view: O(blocks) plane tests plus O(candidates) to filter the cells that empty-space
 // culling kept. When every block is inside (the usual whole-mesh view) nothing is filtered

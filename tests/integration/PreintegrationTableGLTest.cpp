@@ -20,8 +20,8 @@
 #include "gl/Bindings.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
-#include "hapt/PreintegrationTable.h"
-#include "hapt/SegmentIntegration.h"
+#include "integration/PreintegrationTable.h"
+#include "integration/SegmentIntegration.h"
 
 namespace ptvr {
 namespace {

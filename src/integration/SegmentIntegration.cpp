@@ -1,4 +1,4 @@
-#include "hapt/SegmentIntegration.h"
+#include "integration/SegmentIntegration.h"
 
 #include <algorithm>
 #include <cmath>

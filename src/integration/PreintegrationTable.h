@@ -1,17 +1,18 @@
 #pragma once
-// A classic pre-integration table over (s_front, s_back, length) for one transfer function
-// (Röttger, Kraus & Ertl, "Hardware-Accelerated Volume and Isosurface Rendering Based on
-// Cell-Projection", Vis 2000; Engel, Kraus & Ertl, "High-Quality Pre-Integrated Volume
-// Rendering Using Hardware-Accelerated Pixel Shading", 2001): each texel holds the exact
-// premultiplied colour and opacity of the segment whose scalar runs linearly from s_front
-// to s_back over `length` world units, integrated as ppi::integrateSegment does (split at
-// every breakpoint, partial pre-integration per piece: exact for a piecewise-linear
-// transfer function; see PreintegrationBuild). The fragment stage then needs one trilinear
-// fetch instead of the loop over breakpoints; the price is a table rebuilt on every
-// transfer-function change and the interpolation error between texels, which grows with
-// the sharpness of the transfer function in texels (tests/hapt/PreintegrationTableTest.cpp:
-// at 128×128×64 and τ_max·L = 8, max 2.3e-3 / RMS 5e-5 for the "default" preset, max
-// 3.1e-2 / RMS 6.7e-4 for "peak", whose 0.1-wide opacity peak spans 13 scalar samples).
+// A classic pre-integration table over (s_front, s_back, length) for one transfer
+// function (Röttger, Kraus & Ertl, "Hardware-Accelerated Volume and Isosurface Rendering
+// Based on Cell-Projection", Vis 2000; Engel, Kraus & Ertl, "High-Quality Pre-Integrated
+// Volume Rendering Using Hardware-Accelerated Pixel Shading", 2001): each texel holds the
+// exact premultiplied colour and opacity of the segment whose scalar runs linearly from
+// s_front to s_back over `length` world units, integrated as ppi::integrateSegment does
+// (split at every breakpoint, partial pre-integration per piece: exact for a
+// piecewise-linear transfer function; see PreintegrationBuild). The fragment stage then
+// needs one trilinear fetch instead of the loop over breakpoints; the price is a table
+// rebuilt on every transfer-function change and the interpolation error between texels,
+// which grows with the sharpness of the transfer function in texels
+// (tests/integration/PreintegrationTableTest.cpp: at 128×128×64 and τ_max·L = 8, max
+// 2.3e-3 / RMS 5e-5 for the "default" preset, max 3.1e-2 / RMS 6.7e-4 for "peak", whose
+// 0.1-wide opacity peak spans 13 scalar samples).
 //
 // The incremental build (Engel et al. 2001; Lum, Wilson & Ma 2004: an entry composed from
 // a shorter one and one scalar step) is not used: with length as the third axis, the
@@ -46,7 +47,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/TransferFunction.h"
-#include "hapt/PartialPreintegration.h"
+#include "integration/PartialPreintegration.h"
 
 namespace ptvr::ppi {
 

@@ -1,7 +1,7 @@
 // Splitting a segment at transfer-function breakpoints makes partial pre-integration
 // exact for piecewise-linear transfer functions: compare with brute-force quadrature of
 // the emission–absorption integral, the transfer function evaluated at every sample.
-#include "hapt/SegmentIntegration.h"
+#include "integration/SegmentIntegration.h"
 
 #include <gtest/gtest.h>
 

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "core/Error.h"
-#include "hapt/PreintegrationTable.h"
-#include "hapt/SegmentIntegration.h"
+#include "integration/PreintegrationTable.h"
+#include "integration/SegmentIntegration.h"
 
 namespace ptvr::ppi {
 namespace {
