@@ -1,0 +1,86 @@
+// The integration tables on the GPU: the Ψ table made once and equal to ppi::PsiTable;
+// the pre-integration table equal to ppi::PreintegrationTable over the array's range and
+// the longest edge, rebuilt exactly when the transfer function, the mesh or the values
+// change.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "../common/StatsChecks.h"
+#include "../gl/GLTestFixture.h"
+#include "StageTestScenes.h"
+#include "integration/PartialPreintegration.h"
+#include "stages/IntegrationTables.h"
+
+namespace ptvr {
+namespace {
+
+using IntegrationTablesGLTest = BackendGLTest;
+using test::hasNote;
+
+const StageOwner kOwner{"TestRenderer", "test"};
+
+bool rebuilt(const FrameStats& stats) {
+  for (const auto& [name, seconds] : stats.phases)
+    if (name == "preint table") return true;
+  return false;
+}
+
+TEST_P(IntegrationTablesGLTest, ThePsiTableIsMadeOnceAndHoldsPsi) {
+  IntegrationTables tables(kOwner);
+  EXPECT_EQ(tables.bytes(), 0u);
+  const GLuint id = tables.psi().id();
+  EXPECT_EQ(tables.psi().id(), id);
+  EXPECT_EQ(tables.bytes(), 512u * 512u * 4u);
+  const ppi::PsiTable psi(512);
+  std::vector<float> texels(std::size_t(512) * 512);
+  glGetTextureImage(id, 0, GL_RED, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
+  EXPECT_EQ(texels, psi.values());
+}
+
+TEST_P(IntegrationTablesGLTest, ThePreintegrationTableIsRebuiltOnlyWhenItsInputsChange) {
+  TetMesh mesh = test::unitCube(2);
+  IntegrationTables tables(kOwner);
+  auto table = [&](const TransferFunction& tf, FrameStats& stats) {
+    return tables.preintegration(mesh, 0, tf, stats);
+  };
+  const TransferFunction tf = test::slabTf();
+  FrameStats first, again, recoloured, newValues;
+  const auto a = table(tf, first);
+  EXPECT_TRUE(rebuilt(first));
+  EXPECT_TRUE(hasNote(first, "preint table: 128x128x64 RGBA32F rebuilt in"));
+  const GLuint texture = a.texture.id();
+
+  // what the table was built from: the array's range and the longest edge
+  double longest = 0;
+  for (const Tet& t : mesh.tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        longest = std::max(longest, double(glm::distance(mesh.positions[t[i]], mesh.positions[t[j]])));
+  const ScalarRange range = mesh.range(0);
+  const ppi::PreintegrationTable expected(tf, range.lo, range.hi, longest);
+  EXPECT_EQ(a.axes, expected.shaderAxes());
+  std::vector<glm::vec4> texels(expected.texels().size());
+  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(glm::vec4)),
+                    texels.data());
+  EXPECT_EQ(texels, expected.texels());
+  EXPECT_EQ(tables.bytes(), expected.bytes());
+
+  table(tf, again);
+  EXPECT_FALSE(rebuilt(again));
+  EXPECT_TRUE(again.notes.empty());
+  table(test::slabTf(1.0, {1, 0, 0}), recoloured);  // colour is in the table
+  EXPECT_TRUE(rebuilt(recoloured));
+  ++mesh.arrays[0].revision;
+  const auto b = table(test::slabTf(1.0, {1, 0, 0}), newValues);
+  EXPECT_TRUE(rebuilt(newValues));
+  EXPECT_EQ(b.texture.id(), texture);  // refilled, not remade
+}
+
+PTVR_INSTANTIATE_BACKENDS(IntegrationTablesGLTest);
+
+}  // namespace
+}  // namespace ptvr
