@@ -7,9 +7,9 @@ add_library(ptvr_hapt_math INTERFACE)
 target_include_directories(ptvr_hapt_math INTERFACE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_hapt_math INTERFACE glm::glm)
 
-# The GL renderer: one draw call per frame (shaders/hapt.vert,
+# The GL renderer: the stages (stages/) and one draw call per frame (shaders/hapt.vert,
 # hapt_exact.geom or hapt_fan.geom, hapt.frag).
-add_library(ptvr_hapt STATIC HaptRenderer.cpp)
+add_library(ptvr_hapt STATIC HaptRenderer.cpp HaptVariant.cpp HaptDraw.cpp)
 target_include_directories(ptvr_hapt PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_hapt_math ptvr_culling ptvr_integration
-  PRIVATE ptvr_gl ptvr_sort ptvr_warnings)
+target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_stages ptvr_hapt_math PRIVATE ptvr_gl
+  ptvr_sort ptvr_warnings)

@@ -1,55 +1,51 @@
 #pragma once
 // The HAPT renderer ("--renderer hapt"): projected tetrahedra in one draw call
-// (Maximo, Marroquim & Farias, EuroVis 2010), with exact segments.
-//   sort (sort/Sorter.h, RendererOptions::sorter, default "radix")
-//   → vertex stage: one point per tet in sorted order            (shaders/hapt.vert)
-//   → geometry stage: classify and emit the 1–4 triangle fan      (shaders/hapt_*.geom)
-//   → fragment stage: split at TF breakpoints, partial
-//     pre-integration, premultiplied back-to-front `over`         (shaders/hapt.frag)
-//   → RGBA32F framebuffer → readback.
-// Static data (positions as float offsets from the mesh origin, scalars, tets) is
-// uploaded once per mesh and array; per frame only the order changes. The sorter is
-// created once per renderer (createGpuResidentSorter) and prepared once per mesh. A
-// sorter whose order stays on the GPU (bitonic) is drawn from directly: its
-// glOrderBuffer() is the order SSBO, and nothing is read back or uploaded; the others'
-// SortResult::order is uploaded each frame.
-//
-// Empty-space culling (HaptConfig::cull, on by default; culling/EmptySpaceCulling.h): cells
-// whose scalar range has zero opacity everywhere are left out before the sort and the
-// draw. The per-cell min/max is computed once per mesh and array, the visible list once
-// per opacity curve (node x and opacity; colour and unit distance do not matter), nothing
-// per view. Only the visible cells are sorted (Sorter::sort with the subset) and drawn.
-// The removed cells contribute nothing, so the image is the same; MPVONC treats them as
-// absent (their faces become boundary), see MpvoncSorter's note on subsets.
-// Frustum culling (same switch; culling/FrustumCulling.h): per view, blocks of 256 cells
-// (Morton order of centroids) whose bounding box lies outside the view frustum are left
-// out of the sort and the draw too; a whole-mesh view loses nothing and pays O(blocks).
-// No re-sort when nothing changed: while the SortView (eye, direction, parallel), the
-// visible set and the mesh stay the same, the uploaded order is drawn again.
-//
-// A new time step on the same mesh and array (PointArray::revision changed) uploads only
-// the scalars, double-buffered; positions, cells and the sorter's preparation stay.
+// (Maximo, Marroquim & Farias, EuroVis 2010), with exact segments. A frame is the
+// pipeline of the stages (src/stages/, each keyed by what it depends on), every phase
+// named and timed (stages/Phase.h):
+//   "upload"    stages/MeshUpload: positions (float offsets from the mesh origin), cells
+//               and scalars once per mesh and array; a new time step (PointArray::revision)
+//               only the scalars, double-buffered; the vertex gradients once per mesh,
+//               array and revision, for lit iso-surfaces only. stages/SceneUniforms: the
+//               transfer function and the iso-surfaces as uniform blocks.
+//   "cull"      stages/VisibleSet (HaptConfig::cull, on by default): empty-space culling
+//               (culling/EmptySpaceCulling.h) leaves out the cells whose scalar range has
+//               zero opacity and holds no iso-value (volume off: every cell that holds
+//               none), frustum culling (culling/FrustumCulling.h) the blocks of 256 cells
+//               outside the view. The cells left out contribute nothing: same image.
+//   "sort"      stages/OrderStage: the sorter (sort/Sorter.h, RendererOptions::sorter,
+//               default "radix") is created once and prepared once per mesh; no re-sort
+//               while the SortView and the visible set's version stay the same. A sorter
+//               whose order stays on the GPU (bitonic) is drawn from directly; the
+//               others' order is uploaded. MPVONC sorts all cells and the culled ones are
+//               dropped after (see OrderStage.h).
+//   "draw"      the program of the shader variant (hapt/HaptVariant.h,
+//               stages/ProgramCache), the integration tables (stages/IntegrationTables:
+//               Ψ, or the pre-integration table, its rebuild timed as "preint table"),
+//               and the draw (hapt/HaptDraw.h), glFinish'ed:
+//                 vertex stage: one point per cell in sorted order       (shaders/hapt.vert)
+//                 geometry stage: classify, emit the silhouette or fan   (hapt_exact.geom,
+//                                                                         hapt_fan.geom)
+//                 fragment stage: split at TF breakpoints, partial
+//                 pre-integration, premultiplied back-to-front `over`    (shaders/hapt.frag)
+//   "readback"  the RGBA32F framebuffer.
 //
 // Iso-surfaces (Scene::isoSurfaces, core/IsoSurface.h): the segment stops at each
 // iso-value it crosses, in ray order, and the shaded surface is composited between the
 // volume pieces (shaders/hapt.frag). The count is compiled into the variant
 // (HAPT_ISO_COUNT); a scene without iso-values gets the plain variant, binds no gradients
-// and computes none. The vertex gradients (TetMesh::vertexGradients) go up once per mesh,
-// array and revision. Scene::volume false: variant HAPT_NO_VOLUME, the surfaces alone.
-// Culling keeps every cell whose range holds an iso-value (and, volume off, only those);
-// the visible set is recomputed when the opacity curve, the iso-values or the volume
-// switch change. Headlight: at the eye (parallel projection: toEye = toLight = the
-// reversed view direction); a point light is taken to eye space.
+// and computes none. Scene::volume false: variant HAPT_NO_VOLUME, the surfaces alone.
+// Headlight: at the eye (parallel projection: toEye = toLight = the reversed view
+// direction); a point light is taken to eye space.
 //
-// Phases: "upload", "cull" (ranges and visible list when they are stale), "sort" (the
-// sorter's prepare() on a new mesh, sort(), the order upload), "draw" (glFinish'ed wall
-// time), "readback".
-// Counters: "tets", "gpu bytes", "sorter prepares" (1 on a frame that ran prepare(),
-// else 0), "order bytes uploaded" (0 when the order stays on the GPU or was reused),
-// "scalar bytes uploaded", "cells culled" (empty space), "cells outside the view" (frustum),
-// "cells drawn", "sort skipped" (1 when the last order was reused or
-// there was nothing to sort), "iso surfaces", "gradient bytes uploaded". A note names
-// the shader variant ("... iso N", "... no-volume").
+// Counters (render/Counters.h), set by the stages that do the work: "scalar bytes
+// uploaded", "iso surfaces", "gradient bytes uploaded" (MeshUpload, SceneUniforms);
+// "cells culled" (empty space), "cells outside the view" (frustum), "cells drawn"
+// (VisibleSet); "cells sorted" (when it sorted), "sorter prepares" (1 on a frame that ran
+// prepare(), else 0), "order bytes uploaded" (0 when the order stays on the GPU or was
+// reused), "sort skipped" (1 when the last order was reused or there was nothing to sort)
+// (OrderStage); "tets" and "gpu bytes" (the renderer). A note names the shader variant
+// ("... iso N", "... no-volume").
 #include <memory>
 #include <string>
 

@@ -1,6 +1,8 @@
 ptvr_add_test(hapt_math_test LABELS cpu
   SOURCES ProjectionClassTest.cpp
   LIBS ptvr_hapt_math)
+# The shader variants: names, files and #defines (no context needed).
+ptvr_add_test(hapt_variant_test LABELS cpu SOURCES HaptVariantTest.cpp LIBS ptvr_hapt)
 # The GLSL mirrors (Ψ, classification) against the C++ on one table of inputs, and the
 # renderer against analytic images; once per headless backend.
 ptvr_add_test(hapt_gl_test LABELS gl
