@@ -11,6 +11,7 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "image/ImageIO.h"
+#include "scene/ViewArgs.h"
 #include "sort/Sorter.h"
 
 namespace ptvr::cli {
@@ -57,7 +58,7 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
   // What the reader did, e.g. "point arrays loaded: 1 of 7 (...)" (render reads only the
   // mapped array; `ptvr info` reads them all).
   for (const auto& n : scene.mesh->readerNotes) os << "  reader: " << n << "\n";
-  os << "camera: " << scene.camera.toOptions() << "\n";
+  os << "camera: " << scene::cameraArgs(scene.camera) << "\n";
 }
 
 }  // namespace

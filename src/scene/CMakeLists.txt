@@ -1,6 +1,6 @@
 # Scene construction: the options every front end shares (ViewOptions) and makeScene(),
 # GL-free. The CLI (ptvr_cli_options adds them as CLI11 options) and the bench (its scene
-# files) both build scenes through this one library.
-add_library(ptvr_scene STATIC ViewOptions.cpp OptionParse.cpp)
+# files) both build scenes through this one library; ViewArgs prints a scene back as options.
+add_library(ptvr_scene STATIC ViewOptions.cpp OptionParse.cpp ViewArgs.cpp)
 target_include_directories(ptvr_scene PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_scene PUBLIC ptvr_io ptvr_render ptvr_core glm::glm PRIVATE ptvr_warnings)

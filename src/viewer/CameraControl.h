@@ -3,7 +3,7 @@
 // ParaView (azimuth about the view-up, elevation about the horizontal axis, both through
 // the focal point), pan in the view plane and zoom, all through Camera's vtkCamera
 // operations so that the result is again a plain Camera that `ptvr render` reproduces
-// from Camera::toOptions().
+// from the options scene/ViewArgs.h writes.
 #include "core/Bounds.h"
 #include "core/Camera.h"
 
