@@ -32,6 +32,7 @@
 #include "viewer/ImagePresenter.h"
 #include "viewer/Script.h"
 #include "viewer/StepLoader.h"
+#include "viewer/ViewState.h"
 
 namespace ptvr::viewer {
 
@@ -45,14 +46,11 @@ constexpr double kInteractionSettleSeconds = 0.25;
 class Viewer {
 public:
   explicit Viewer(const ViewerConfig& config)
-      : config_(config), scene_(config.start), scheduler_(config.interactiveScale),
-        tfName_(config.tfName), baseTf_(config.start.tf),
-        unitDistance_(config.start.tf.unitDistance()), rangeLo_(config.start.tf.lo()),
-        rangeHi_(config.start.tf.hi()), background_(config.background),
-        rendererName_(config.renderer), rendererOptions_(config.rendererOptions) {
+      : config_(config), state_(viewStart(config), {&RendererRegistry::instance().entries(), sorterNames()}),
+        scheduler_(config.interactiveScale) {
     if (!config.scriptPath.empty()) script_ = readScript(config.scriptPath);
     if (config.series) startSeries(*config.series);
-    window_ = createWindowContext(scene_.width, scene_.height, "ptvr view: " + config.title,
+    window_ = createWindowContext(state_.scene().width, state_.scene().height, "ptvr view: " + config.title,
                                   /*visible=*/true, defaultGLDebug());
     auto* w = static_cast<GLFWwindow*>(window_->window());
     // Ours first: ImGui's backend chains to the callbacks installed before it.
@@ -75,8 +73,7 @@ public:
     ImGui_ImplOpenGL3_Init("#version 450 core");
     presenter_ = std::make_unique<ImagePresenter>();
     framebufferSize(fbWidth_, fbHeight_);
-    scene_.width = fbWidth_;
-    scene_.height = fbHeight_;
+    state_.setSize(fbWidth_, fbHeight_);
     try {
       createRenderer();
     } catch (...) {
@@ -133,58 +130,31 @@ private:
   static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
 
   std::string arrayName() const {
-    return scene_.mesh->arrays.empty() ? std::string("(none)") : scene_.mesh->arrays[scene_.array].name;
+    const Scene& s = state_.scene();
+    return s.mesh->arrays.empty() ? std::string("(none)") : s.mesh->arrays[s.array].name;
   }
   void framebufferSize(int& w, int& h) const {
     window_->framebufferSize(w, h);
     w = std::max(w, 1);
     h = std::max(h, 1);
   }
-  double aspect() const { return double(scene_.width) / double(scene_.height); }
 
   // --- state changes -------------------------------------------------------------
-  void cameraChanged() {
-    scene_.camera.resetClippingRange(scene_.mesh->bounds());
-    scheduler_.invalidate();
-  }
-  void applyTf() {
-    TransferFunction tf = baseTf_;
-    tf.rescale(rangeLo_, rangeHi_);
-    // The opacity scale multiplies every attenuation a / D, i.e. divides D.
-    tf.setUnitDistance(unitDistance_ / opacityScale_);
-    scene_.tf = std::move(tf);
-    scheduler_.invalidate();
-  }
-  void setTf(const std::string& name) {
-    TransferFunction tf = TransferFunction::load(name);  // Error names the preset
-    if (tf.name.empty()) tf.name = name;
-    baseTf_ = std::move(tf);
-    tfName_ = name;
-    applyTf();
-  }
-  void setArray(std::size_t index) {
-    scene_.array = index;
-    const auto r = scene_.mesh->range(index);
-    rangeLo_ = r.lo;
-    rangeHi_ = r.hi;
-    applyTf();
+  static ViewStart viewStart(const ViewerConfig& c) {
+    ViewStart v;
+    v.scene = c.start;
+    v.defaultCamera = c.defaultCamera;
+    v.tfName = c.tfName;
+    v.renderer = c.renderer;
+    v.rendererOptions = c.rendererOptions;
+    v.background = c.background;
+    return v;
   }
   void createRenderer() {
-    RendererOptions ro = rendererOptions_;
-    const auto& entry = RendererRegistry::instance().entries();
-    const auto it = entry.find(rendererName_);
-    // Keep only the modes this renderer declares (the others were set for another one).
-    if (it != entry.end()) {
-      std::map<std::string, std::string> params;
-      for (const auto& p : it->second.params)
-        if (const auto v = ro.params.find(p.key); v != ro.params.end()) params[p.key] = v->second;
-      ro.params = params;
-      if (!it->second.usesSorter()) ro.sorter.clear();
-    }
     releaseCurrentContexts();
     renderer_.reset();
     try {
-      renderer_ = RendererRegistry::instance().create(rendererName_, ro);
+      renderer_ = RendererRegistry::instance().create(state_.renderer(), state_.rendererOptionsToCreate());
     } catch (...) {
       useWindow();
       throw;
@@ -192,59 +162,35 @@ private:
     useWindow();
     scheduler_.invalidate();
   }
-  void set(const std::string& key, const std::string& value) {
-    if (key == "tf") {
-      setTf(value);
-    } else if (key == "sorter") {
-      const auto names = sorterNames();
-      if (std::find(names.begin(), names.end(), value) == names.end()) {
-        throw Error("sorter: unknown sorter '" + value + "'; valid: " + joinNames(names));
-      }
-      rendererOptions_.sorter = value;
-      createRenderer();
-    } else if (key == "renderer") {
-      const std::string old = rendererName_;
-      rendererName_ = value;
-      try {
-        createRenderer();
-      } catch (...) {
-        rendererName_ = old;
-        throw;
-      }
-    } else if (key == "interp" || key == "integrate") {
-      rendererOptions_.params[key] = value;
-      createRenderer();
-    } else if (key == "moving") {
-      scriptMoving_ = value == "on";
-      scheduler_.setInteracting(scriptMoving_);
-    } else if (key == "opacity") {
-      opacityScale_ = std::stod(value);
-      applyTf();
-    } else if (key == "iso") {
-      scene_.isoSurfaces = value == "none" ? std::vector<IsoSurface>{} : parseIsoSurfaces("set iso", value);
-      scheduler_.invalidate();
-    } else if (key == "light") {
-      scene_.light = parseLight("set light", value);
-      scheduler_.invalidate();
-    } else if (key == "volume") {
-      scene_.volume = value != "off";
-      scheduler_.invalidate();
-    } else if (key == "loop") {
-      loop_ = value == "on";
-      requestSteps();
-    }
+  // Carries out what a change of the view asks for.
+  void apply(Changes c) {
+    if (c & kRenderer) createRenderer();
+    if (c & (kImage | kRenderer)) scheduler_.invalidate();
+    // Only the compositing changes: re-upload, never re-render.
+    if ((c & kComposite) && !fullImage_.pixels.empty() && lastScale_ == 1.0)
+      presenter_->upload(fullImage_, state_.background());
+    if (c & kMoving) scheduler_.setInteracting(state_.moving());
+    if (c & kLoop) requestSteps();
   }
-  void resetCamera() {
-    scene_.camera = config_.defaultCamera;
-    cameraChanged();
+  // The one way a `set` reaches the view, from the panel and from scripts. A renderer that
+  // cannot be created leaves the view as it was (and the old renderer running).
+  void set(const std::string& key, const std::string& value) {
+    const ViewState before = state_;
+    const Changes c = state_.set(key, value);
+    try {
+      apply(c);
+    } catch (...) {
+      state_ = before;
+      if (c & kRenderer) createRenderer();
+      throw;
+    }
   }
 
   // --- the time series -------------------------------------------------------------
   void startSeries(const Series& series) {
     series_ = &series;
     seriesMesh_ = std::make_unique<StepMesh>(series);
-    scene_.mesh = &seriesMesh_->mesh();
-    scene_.array = 0;
+    apply(state_.showMesh(seriesMesh_->mesh(), false));
     step_ = position_ = series.baseStep();
     loader_ = std::make_unique<StepLoader>(series);
     if (config_.tfRange == "global") {
@@ -260,10 +206,10 @@ private:
     const std::size_t n = stepCount();
     if (dir > 0) {
       if (k + 1 < n) return k + 1;
-      return loop_ && n > 1 ? std::optional<std::size_t>(0) : std::nullopt;
+      return state_.loop() && n > 1 ? std::optional<std::size_t>(0) : std::nullopt;
     }
     if (k > 0) return k - 1;
-    return loop_ && n > 1 ? std::optional<std::size_t>(n - 1) : std::nullopt;
+    return state_.loop() && n > 1 ? std::optional<std::size_t>(n - 1) : std::nullopt;
   }
   // Asks for step k; it is shown once decoded: at once when it already is, else by a
   // later updateSeries (a script's step always waits for updateSeries, whose errors name
@@ -334,17 +280,15 @@ private:
   // (play/StepMesh.h, shared with the Player).
   void install(StepData& data) {
     const auto change = seriesMesh_->install(data);
-    scene_.mesh = &seriesMesh_->mesh();
+    apply(state_.showMesh(seriesMesh_->mesh(), change.has_value()));
     if (change) {
       message_ = "step " + std::to_string(data.step) + ": topology changed (" +
                  std::to_string(change->oldCells) + " -> " + std::to_string(change->newCells) +
                  " cells): everything uploaded again";
       std::cerr << "ptvr view: " << message_ << "\n";
       ++topologyChanges_;
-      cameraChanged();  // the bounds may differ: new clipping range
     }
     step_ = data.step;
-    scheduler_.invalidate();
   }
   // Once per loop: the range scan, the step asked for, and playback (the next step is
   // asked for once the current one has been rendered and, when the rate is capped, is due).
@@ -354,9 +298,7 @@ private:
       const RangeScan r = scan_.get();
       for (const auto& e : r.errors) std::cerr << "ptvr view: --tf-range global: skipped " << e << "\n";
       if (r.scanned > 0) {
-        rangeLo_ = r.range.lo;
-        rangeHi_ = r.range.hi;
-        applyTf();
+        apply(state_.setRange(r.range.lo, r.range.hi));
         std::cerr << "ptvr view: --tf-range global: [" << r.range.lo << ", " << r.range.hi << "] over "
                   << r.scanned << " steps\n";
       }
@@ -394,9 +336,9 @@ private:
 
   // --- rendering -----------------------------------------------------------------
   void renderFrame(double scale) {
-    Scene s = scene_;
-    s.width = std::max(1, int(std::lround(scene_.width * scale)));
-    s.height = std::max(1, int(std::lround(scene_.height * scale)));
+    Scene s = state_.scene();
+    s.width = std::max(1, int(std::lround(s.width * scale)));
+    s.height = std::max(1, int(std::lround(s.height * scale)));
     FrameStats stats;
     const auto t0 = Clock::now();
     releaseCurrentContexts();
@@ -410,7 +352,7 @@ private:
     const double renderSeconds = secondsSince(t0);
     useWindow();
     const auto t1 = Clock::now();
-    presenter_->upload(image, background_);
+    presenter_->upload(image, state_.background());
     glFinish();  // so that the upload time is the upload's, not the next frame's
     uploadSeconds_ = secondsSince(t1);
     renderSeconds_ = renderSeconds;
@@ -440,7 +382,7 @@ private:
     return fullImage_;
   }
   void screenshot(const std::string& path) {
-    writeImage(fullImage(), path, background_);
+    writeImage(fullImage(), path, state_.background());
     std::cerr << "ptvr view: wrote " << path << " (" << fullImage_.width << "x" << fullImage_.height
               << ", the renderer's image)\n";
   }
@@ -450,7 +392,8 @@ private:
     framebufferSize(fbWidth_, fbHeight_);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbWidth_, fbHeight_);
-    glClearColor(background_.r, background_.g, background_.b, 1.0f);
+    const glm::vec3 bg = state_.background();
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     presenter_->draw(fbWidth_, fbHeight_);
     ImGui_ImplOpenGL3_NewFrame();
@@ -493,63 +436,52 @@ private:
     ImGui::PushItemWidth(160);
     drawTimePanel();
     const auto& entries = RendererRegistry::instance().entries();
-    std::string name = rendererName_;
+    std::string name = state_.renderer();
     if (combo("renderer", name, RendererRegistry::instance().names())) runGuarded([&] { set("renderer", name); });
-    if (const auto it = entries.find(rendererName_); it != entries.end()) {
+    if (const auto it = entries.find(state_.renderer()); it != entries.end()) {
       if (it->second.usesSorter()) {
-        std::string sorter =
-            rendererOptions_.sorter.empty() ? it->second.defaultSorter : rendererOptions_.sorter;
-        if (combo("sorter", sorter, sorterNames())) {
-          rendererOptions_.sorter = sorter;
-          runGuarded([&] { createRenderer(); });
-        }
+        std::string sorter = state_.sorter();
+        if (combo("sorter", sorter, sorterNames())) runGuarded([&] { set("sorter", sorter); });
       }
       for (const auto& p : it->second.params) {
-        std::string v = rendererOptions_.params.count(p.key) ? rendererOptions_.params[p.key] : p.values[0];
+        std::string v = state_.param(p);
         if (combo(p.key.c_str(), v, p.values)) runGuarded([&] { set(p.key, v); });
       }
     }
     ImGui::Separator();
     std::vector<std::string> presets = TransferFunction::presetNames();
-    if (!TransferFunction::isPresetName(tfName_)) presets.insert(presets.begin(), tfName_);
-    std::string tf = tfName_;
-    if (combo("tf", tf, presets)) runGuarded([&] { setTf(tf); });
-    float opacity = float(opacityScale_);
+    if (!TransferFunction::isPresetName(state_.tfName())) presets.insert(presets.begin(), state_.tfName());
+    std::string tf = state_.tfName();
+    if (combo("tf", tf, presets)) runGuarded([&] { set("tf", tf); });
+    float opacity = float(state_.opacityScale());
     if (ImGui::SliderFloat("opacity scale", &opacity, 0.01f, 100.0f, "%.3g",
                            ImGuiSliderFlags_Logarithmic) && opacity > 0) {
-      opacityScale_ = opacity;
-      applyTf();
+      apply(state_.setOpacityScale(opacity));
     }
-    float range[2] = {float(rangeLo_), float(rangeHi_)};
-    const float speed = std::max(1e-6f, float(std::abs(rangeHi_ - rangeLo_)) * 0.002f);
-    if (ImGui::DragFloat2("scalar range", range, speed, 0, 0, "%.4g") && range[0] <= range[1]) {
-      rangeLo_ = range[0];
-      rangeHi_ = range[1];
-      applyTf();
-    }
-    if (ImGui::Button("data range")) setArray(scene_.array);
-    if (scene_.mesh->arrays.size() > 1) {
+    float range[2] = {float(state_.rangeLo()), float(state_.rangeHi())};
+    const float speed = std::max(1e-6f, float(std::abs(state_.rangeHi() - state_.rangeLo())) * 0.002f);
+    if (ImGui::DragFloat2("scalar range", range, speed, 0, 0, "%.4g") && range[0] <= range[1])
+      apply(state_.setRange(range[0], range[1]));
+    const Scene& scene = state_.scene();
+    if (ImGui::Button("data range")) apply(state_.setArray(scene.array));
+    if (scene.mesh->arrays.size() > 1) {
       std::vector<std::string> arrays;
-      for (const auto& a : scene_.mesh->arrays) arrays.push_back(a.name);
-      std::string array = arrays[scene_.array];
+      for (const auto& a : scene.mesh->arrays) arrays.push_back(a.name);
+      std::string array = arrays[scene.array];
       if (combo("array", array, arrays))
-        setArray(std::size_t(std::find(arrays.begin(), arrays.end(), array) - arrays.begin()));
+        apply(state_.setArray(std::size_t(std::find(arrays.begin(), arrays.end(), array) - arrays.begin())));
     } else {
       ImGui::Text("array: %s", arrayName().c_str());
     }
-    float bg[3] = {background_.r, background_.g, background_.b};
-    if (ImGui::ColorEdit3("background", bg)) {
-      background_ = {bg[0], bg[1], bg[2]};
-      // Only the compositing changes: re-upload, never re-render.
-      if (!fullImage_.pixels.empty() && lastScale_ == 1.0) presenter_->upload(fullImage_, background_);
-    }
+    float bg[3] = {state_.background().r, state_.background().g, state_.background().b};
+    if (ImGui::ColorEdit3("background", bg)) apply(state_.setBackground({bg[0], bg[1], bg[2]}));
     float iscale = float(scheduler_.interactiveScale());
     if (ImGui::SliderFloat("interactive scale", &iscale, 0.1f, 1.0f, "%.2f")) {
       const bool interacting = scheduler_.interacting();
       scheduler_ = FrameScheduler(iscale);
       scheduler_.setInteracting(interacting);
     }
-    if (ImGui::Button("reset camera (r)")) resetCamera();
+    if (ImGui::Button("reset camera (r)")) apply(state_.resetCamera());
     ImGui::SameLine();
     if (ImGui::Button("screenshot (s)")) runGuarded([&] { keyScreenshot(); });
     ImGui::PopItemWidth();
@@ -557,8 +489,8 @@ private:
     drawIsoPanel();
 
     if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) {
-      ImGui::Text("%d x %d at scale %.2f%s", int(std::lround(scene_.width * lastScale_)),
-                  int(std::lround(scene_.height * lastScale_)), lastScale_,
+      ImGui::Text("%d x %d at scale %.2f%s", int(std::lround(scene.width * lastScale_)),
+                  int(std::lround(scene.height * lastScale_)), lastScale_,
                   scheduler_.interacting() ? " (moving)" : "");
       for (const auto& [phase, sec] : lastStats_.phases) ImGui::Text("%-10s %8.2f ms", phase.c_str(), sec * 1e3);
       ImGui::Text("%-10s %8.2f ms  (the renderer's wall time)", "render", renderSeconds_ * 1e3);
@@ -572,7 +504,7 @@ private:
       for (const auto& [counter, v] : lastStats_.counters) ImGui::Text("%s: %.10g", counter.c_str(), v);
       ImGui::Text("frames rendered %d (%d reduced), window frames %d", framesRendered_, reducedFrames_,
                   windowFrames_);
-      ImGui::Text("cells %zu", scene_.mesh->cellCount());
+      ImGui::Text("cells %zu", scene.mesh->cellCount());
       if (ImGui::Button("count visibility violations")) runGuarded([&] { countViolations(); });
       if (!violations_.empty()) ImGui::TextUnformatted(violations_.c_str());
     }
@@ -602,7 +534,8 @@ private:
       goTo(n - 1);
     }
     ImGui::SameLine();
-    if (ImGui::Checkbox("loop", &loop_)) requestSteps();
+    bool loop = state_.loop();
+    if (ImGui::Checkbox("loop", &loop)) set("loop", loop ? "on" : "off");
     int k = int(position_);
     if (ImGui::SliderInt("step", &k, 0, int(n - 1)) && k >= 0 && std::size_t(k) != position_) goTo(std::size_t(k));
     ImGui::SliderFloat("rate", &playRate_, 0.0f, 60.0f, playRate_ > 0 ? "%.1f steps/s" : "as fast as it renders");
@@ -616,17 +549,17 @@ private:
     // Open from the start when the command line gave iso-surfaces.
     if (!ImGui::CollapsingHeader("iso-surfaces", config_.start.isoSurfaces.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
       return;
+    const Scene& scene = state_.scene();
+    std::vector<IsoSurface> surfaces = scene.isoSurfaces;
+    Light light = scene.light;
     bool changed = false;
-    bool volume = scene_.volume;
-    if (ImGui::Checkbox("volume", &volume)) {
-      scene_.volume = volume;
-      changed = true;
-    }
-    const auto range = scene_.mesh->range(scene_.array);
+    bool volume = scene.volume;
+    if (ImGui::Checkbox("volume", &volume)) apply(state_.setVolume(volume));
+    const auto range = scene.mesh->range(scene.array);
     const float speed = std::max(1e-6f, float(range.hi - range.lo) * 0.002f);
     int remove = -1;
-    for (std::size_t i = 0; i < scene_.isoSurfaces.size(); ++i) {
-      IsoSurface& iso = scene_.isoSurfaces[i];
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      IsoSurface& iso = surfaces[i];
       ImGui::PushID(int(i));
       float value = float(iso.value);
       ImGui::PushItemWidth(110);
@@ -654,46 +587,45 @@ private:
       ImGui::PopID();
     }
     if (remove >= 0) {
-      scene_.isoSurfaces.erase(scene_.isoSurfaces.begin() + remove);
+      surfaces.erase(surfaces.begin() + remove);
       changed = true;
     }
     if (ImGui::Button("add iso-surface")) {
       IsoSurface iso;
       iso.value = 0.5 * (double(range.lo) + double(range.hi));
-      iso.color = isoPaletteColor(scene_.isoSurfaces.size());
-      scene_.isoSurfaces.push_back(iso);
+      iso.color = isoPaletteColor(surfaces.size());
+      surfaces.push_back(iso);
       changed = true;
     }
-    bool head = scene_.light.headlight;
+    bool head = light.headlight;
     if (ImGui::Checkbox("headlight", &head)) {
-      scene_.light.headlight = head;
-      if (!head) scene_.light.position = scene_.camera.position;
+      light.headlight = head;
+      if (!head) light.position = scene.camera.position;
       changed = true;
     }
-    if (!scene_.light.headlight) {
-      float p[3] = {float(scene_.light.position.x), float(scene_.light.position.y),
-                    float(scene_.light.position.z)};
-      const float step = std::max(1e-6f, float(scene_.mesh->bounds().radius()) * 0.01f);
+    if (!light.headlight) {
+      float p[3] = {float(light.position.x), float(light.position.y),
+                    float(light.position.z)};
+      const float step = std::max(1e-6f, float(scene.mesh->bounds().radius()) * 0.01f);
       if (ImGui::DragFloat3("light position", p, step)) {
-        scene_.light.position = {p[0], p[1], p[2]};
+        light.position = {p[0], p[1], p[2]};
         changed = true;
       }
       if (ImGui::Button("light at the camera")) {
-        scene_.light.position = scene_.camera.position;
+        light.position = scene.camera.position;
         changed = true;
       }
     }
-    if (scene_.isoSurfaces.empty() && !scene_.volume) ImGui::TextUnformatted("(nothing to draw)");
-    if (changed) scheduler_.invalidate();
+    if (surfaces.empty() && !scene.volume) ImGui::TextUnformatted("(nothing to draw)");
+    if (changed) apply(state_.setIsoSurfaces(std::move(surfaces)) | state_.setLight(light));
   }
   void countViolations() {
-    const auto& entry = RendererRegistry::instance().entries().at(rendererName_);
-    if (!entry.usesSorter()) {
+    const std::string name = state_.sorter();
+    if (name.empty()) {
       violations_ = "this renderer draws in no sorted order";
       return;
     }
-    const std::string name = rendererOptions_.sorter.empty() ? entry.defaultSorter : rendererOptions_.sorter;
-    const auto v = countSorterViolations(name, *scene_.mesh, sortViewFrom(scene_.camera));
+    const auto v = countSorterViolations(name, *state_.scene().mesh, sortViewFrom(state_.scene().camera));
     violations_ = !v ? name + ": not counted (a GL sorter; it sorts the same centroid keys as radix)"
                      : name + ": " + std::to_string(v->faces) + " interior faces in the wrong order" +
                            (v->exact ? " (exact for this mesh and view)" : "");
@@ -722,22 +654,23 @@ private:
     glfwGetWindowSize(static_cast<GLFWwindow*>(window_->window()), &ww, &wh);
     ww = std::max(ww, 1);
     wh = std::max(wh, 1);
+    Changes c = kNoChange;
     switch (drag_) {
       case Drag::Orbit:
-        orbit(scene_.camera, -dx / ww * kOrbitDegreesPerWindow, dy / wh * kOrbitDegreesPerWindow);
+        c = state_.orbit(-dx / ww * kOrbitDegreesPerWindow, dy / wh * kOrbitDegreesPerWindow);
         break;
       case Drag::Pan:
-        pan(scene_.camera, dx / ww, -dy / wh, aspect());
+        c = state_.pan(dx / ww, -dy / wh);
         break;
       case Drag::Zoom:
-        zoom(scene_.camera, std::exp(-2.0 * dy / wh));
+        c = state_.zoom(std::exp(-2.0 * dy / wh));
         break;
       case Drag::None:
         break;
     }
     lastMotion_ = Clock::now();
     scheduler_.setInteracting(true);
-    cameraChanged();
+    apply(c);
   }
   void onButton(int button, int action, int mods) {
     if (action == GLFW_RELEASE) {
@@ -754,10 +687,10 @@ private:
   }
   void onScroll(double dy) {
     if (ImGui::GetIO().WantCaptureMouse || dy == 0) return;
-    zoom(scene_.camera, std::pow(1.1, dy));
+    const Changes c = state_.zoom(std::pow(1.1, dy));
     lastMotion_ = Clock::now();
     scheduler_.setInteracting(true);
-    cameraChanged();
+    apply(c);
   }
   void onKey(int key, int action, int /*mods*/) {
     if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
@@ -768,7 +701,7 @@ private:
     if (action != GLFW_PRESS) return;
     switch (key) {
       case GLFW_KEY_SPACE: togglePlay(); break;
-      case GLFW_KEY_R: resetCamera(); break;
+      case GLFW_KEY_R: apply(state_.resetCamera()); break;
       case GLFW_KEY_S: runGuarded([&] { keyScreenshot(); }); break;
       case GLFW_KEY_H:
         showHelp_ = !showHelp_;
@@ -781,16 +714,13 @@ private:
   }
   void keyScreenshot() { screenshot(config_.screenshotPrefix + "-" + std::to_string(++screenshots_) + ".png"); }
   void updateInteracting() {
-    if (!scheduler_.interacting() || scriptMoving_) return;
+    if (!scheduler_.interacting() || state_.moving()) return;
     if (secondsSince(lastMotion_) > kInteractionSettleSeconds) scheduler_.setInteracting(false);
   }
   void checkResize() {
     int w = 0, h = 0;
     framebufferSize(w, h);
-    if (w == scene_.width && h == scene_.height) return;
-    scene_.width = w;
-    scene_.height = h;
-    scheduler_.invalidate();
+    apply(state_.setSize(w, h));
   }
 
   // --- the script ----------------------------------------------------------------
@@ -798,10 +728,10 @@ private:
     using K = ScriptAction::Kind;
     try {
       switch (a.kind) {
-        case K::Orbit: orbit(scene_.camera, a.a, a.b); cameraChanged(); break;
-        case K::Zoom: zoom(scene_.camera, a.a); cameraChanged(); break;
-        case K::Pan: pan(scene_.camera, a.a, a.b, aspect()); cameraChanged(); break;
-        case K::Reset: resetCamera(); break;
+        case K::Orbit: apply(state_.orbit(a.a, a.b)); break;
+        case K::Zoom: apply(state_.zoom(a.a)); break;
+        case K::Pan: apply(state_.pan(a.a, a.b)); break;
+        case K::Reset: apply(state_.resetCamera()); break;
         case K::Set: set(a.key, a.text); break;
         case K::WaitFrames: waitFrames_ = int(a.a); break;
         case K::Screenshot: screenshot(a.text); break;
@@ -839,10 +769,11 @@ private:
   // The view as CLI options: the camera and size, and the iso-surfaces, light and volume
   // when they differ from the defaults (quoted for a POSIX shell).
   void printCamera() const {
-    std::cout << scene_.camera.toOptions() << " --size " << scene_.width << "," << scene_.height;
-    if (!scene_.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene_.isoSurfaces) << "'";
-    if (!scene_.volume) std::cout << " --volume off";
-    const Light& l = scene_.light;
+    const Scene& scene = state_.scene();
+    std::cout << scene.camera.toOptions() << " --size " << scene.width << "," << scene.height;
+    if (!scene.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene.isoSurfaces) << "'";
+    if (!scene.volume) std::cout << " --volume off";
+    const Light& l = scene.light;
     const Light defaults;
     if (!l.headlight || l.ambient != defaults.ambient || l.diffuse != defaults.diffuse ||
         l.specular != defaults.specular || l.shininess != defaults.shininess) {
@@ -859,16 +790,8 @@ private:
   enum class Drag { None, Orbit, Pan, Zoom };
 
   ViewerConfig config_;
-  Scene scene_;
+  ViewState state_;
   FrameScheduler scheduler_;
-  std::string tfName_;
-  TransferFunction baseTf_;
-  double unitDistance_;
-  double rangeLo_, rangeHi_;
-  double opacityScale_ = 1.0;
-  glm::vec3 background_;
-  std::string rendererName_;
-  RendererOptions rendererOptions_;
 
   std::unique_ptr<WindowContext> window_;
   std::unique_ptr<ImagePresenter> presenter_;
@@ -884,7 +807,7 @@ private:
   std::size_t scriptPos_ = 0;
   int waitFrames_ = 0;
   std::string pendingWindowShot_;
-  bool quit_ = false, showHelp_ = false, scriptMoving_ = false;
+  bool quit_ = false, showHelp_ = false;
   std::string message_;
   std::string violations_;
 
@@ -898,7 +821,7 @@ private:
   Clock::time_point targetSince_ = Clock::now();
   bool targetTried_ = false;           // takeTarget looked for target_ at least once
   Clock::time_point nextDue_ = Clock::now();
-  bool playing_ = false, loop_ = true;
+  bool playing_ = false;
   float playRate_ = 10.0f;             // steps per second at most; 0: as fast as it renders
   double ioWait_ = 0, decode_ = 0;     // of the step on screen
   int topologyChanges_ = 0;

@@ -1,0 +1,209 @@
+#include "viewer/ViewState.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/Error.h"
+#include "core/JoinNames.h"
+#include "viewer/CameraControl.h"
+
+namespace ptvr::viewer {
+
+ViewState::ViewState(const ViewStart& start, ViewChoices choices)
+    : scene_(start.scene), defaultCamera_(start.defaultCamera), tfName_(start.tfName),
+      baseTf_(start.scene.tf), unitDistance_(start.scene.tf.unitDistance()), rangeLo_(start.scene.tf.lo()),
+      rangeHi_(start.scene.tf.hi()), background_(start.background), renderer_(start.renderer),
+      rendererOptions_(start.rendererOptions), arrayGiven_(start.arrayGiven), choices_(std::move(choices)) {
+  if (!choices_.renderers) throw Error("ViewState: no renderer declaration");
+  if (!scene_.mesh) throw Error("ViewState: no mesh");
+}
+
+Changes ViewState::set(const std::string& key, const std::string& value) {
+  if (key == "tf") return setTf(value);
+  if (key == "sorter") return setSorter(value);
+  if (key == "renderer") return setRenderer(value);
+  if (key == "interp" || key == "integrate") return setParam(key, value);
+  if (key == "moving") return setMoving(value == "on");
+  if (key == "opacity") return setOpacityScale(std::stod(value));
+  if (key == "iso")
+    return setIsoSurfaces(value == "none" ? std::vector<IsoSurface>{} : parseIsoSurfaces("set iso", value));
+  if (key == "light") return setLight(parseLight("set light", value));
+  if (key == "volume") return setVolume(value != "off");
+  if (key == "loop") return setLoop(value == "on");
+  return kNoChange;
+}
+
+Changes ViewState::applyTf() {
+  TransferFunction tf = baseTf_;
+  tf.rescale(rangeLo_, rangeHi_);
+  // The opacity scale multiplies every attenuation a / D, i.e. divides D.
+  tf.setUnitDistance(unitDistance_ / opacityScale_);
+  scene_.tf = std::move(tf);
+  return kImage;
+}
+
+Changes ViewState::setTf(const std::string& nameOrFile) {
+  TransferFunction tf = TransferFunction::load(nameOrFile);  // Error names the preset
+  if (tf.name.empty()) tf.name = nameOrFile;
+  baseTf_ = std::move(tf);
+  tfName_ = nameOrFile;
+  return applyTf();
+}
+
+Changes ViewState::setOpacityScale(double scale) {
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw Error("set opacity: the scale must be a positive finite number, got " + std::to_string(scale));
+  opacityScale_ = scale;
+  return applyTf();
+}
+
+Changes ViewState::setRange(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+    throw Error("scalar range: [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "] is not a finite range with lo <= hi");
+  rangeLo_ = lo;
+  rangeHi_ = hi;
+  return applyTf();
+}
+
+Changes ViewState::setArray(std::size_t index) {
+  if (index >= scene_.mesh->arrays.size())
+    throw Error("array: index " + std::to_string(index) + " out of range; the mesh has " +
+                std::to_string(scene_.mesh->arrays.size()) + " arrays");
+  scene_.array = index;
+  const auto r = scene_.mesh->range(index);
+  return setRange(r.lo, r.hi);
+}
+
+const RendererRegistry::Entry* ViewState::rendererEntry() const {
+  const auto it = choices_.renderers->find(renderer_);
+  return it == choices_.renderers->end() ? nullptr : &it->second;
+}
+
+Changes ViewState::setRenderer(const std::string& name) {
+  if (!choices_.renderers->count(name)) {
+    std::vector<std::string> names;
+    for (const auto& [n, e] : *choices_.renderers) names.push_back(n);
+    throw Error("renderer: unknown renderer '" + name + "'; valid: " + joinNames(names));
+  }
+  renderer_ = name;
+  return kRenderer;
+}
+
+Changes ViewState::setSorter(const std::string& name) {
+  if (std::find(choices_.sorters.begin(), choices_.sorters.end(), name) == choices_.sorters.end())
+    throw Error("sorter: unknown sorter '" + name + "'; valid: " + joinNames(choices_.sorters));
+  rendererOptions_.sorter = name;
+  return kRenderer;
+}
+
+Changes ViewState::setParam(const std::string& key, const std::string& value) {
+  rendererOptions_.params[key] = value;
+  return kRenderer;
+}
+
+Changes ViewState::setIsoSurfaces(std::vector<IsoSurface> surfaces) {
+  scene_.isoSurfaces = std::move(surfaces);
+  return kImage;
+}
+
+Changes ViewState::setLight(const Light& light) {
+  scene_.light = light;
+  return kImage;
+}
+
+Changes ViewState::setVolume(bool on) {
+  scene_.volume = on;
+  return kImage;
+}
+
+Changes ViewState::setBackground(glm::vec3 rgb) {
+  for (int k = 0; k < 3; ++k)
+    if (!(rgb[k] >= 0.0f && rgb[k] <= 1.0f)) throw Error("background: components must lie in [0,1]");
+  background_ = rgb;
+  return kComposite;
+}
+
+Changes ViewState::setLoop(bool on) {
+  loop_ = on;
+  return kLoop;
+}
+
+Changes ViewState::setMoving(bool on) {
+  moving_ = on;
+  return kMoving;
+}
+
+Changes ViewState::cameraChanged() {
+  scene_.camera.resetClippingRange(scene_.mesh->bounds());
+  return kImage;
+}
+
+Changes ViewState::orbit(double azimuthDegrees, double elevationDegrees) {
+  viewer::orbit(scene_.camera, azimuthDegrees, elevationDegrees);
+  return cameraChanged();
+}
+
+Changes ViewState::pan(double dx, double dy) {
+  viewer::pan(scene_.camera, dx, dy, double(scene_.width) / double(scene_.height));
+  return cameraChanged();
+}
+
+Changes ViewState::zoom(double factor) {
+  viewer::zoom(scene_.camera, factor);
+  return cameraChanged();
+}
+
+Changes ViewState::resetCamera() {
+  scene_.camera = defaultCamera_;
+  return cameraChanged();
+}
+
+Changes ViewState::setSize(int width, int height) {
+  if (width == scene_.width && height == scene_.height) return kNoChange;
+  scene_.width = width;
+  scene_.height = height;
+  return kImage;
+}
+
+Changes ViewState::showMesh(const TetMesh& mesh, bool topologyChanged) {
+  scene_.mesh = &mesh;
+  return topologyChanged ? cameraChanged() : kImage;
+}
+
+std::string ViewState::sorter() const {
+  const auto* entry = rendererEntry();
+  if (!entry || !entry->usesSorter()) return "";
+  return rendererOptions_.sorter.empty() ? entry->defaultSorter : rendererOptions_.sorter;
+}
+
+std::string ViewState::param(const RendererParam& p) const {
+  const auto it = rendererOptions_.params.find(p.key);
+  return it != rendererOptions_.params.end() ? it->second : p.values.at(0);
+}
+
+RendererOptions ViewState::rendererOptionsToCreate() const {
+  RendererOptions ro = rendererOptions_;
+  if (const auto* entry = rendererEntry()) {
+    std::map<std::string, std::string> params;
+    for (const auto& p : entry->params)
+      if (const auto v = ro.params.find(p.key); v != ro.params.end()) params[p.key] = v->second;
+    ro.params = params;
+    if (!entry->usesSorter()) ro.sorter.clear();
+  }
+  return ro;
+}
+
+scene::ViewArgs ViewState::viewArgs(bool series) const {
+  scene::ViewArgs v;
+  v.scene = &scene_;
+  v.arrayGiven = arrayGiven_;
+  v.tf = tfName_;
+  v.renderer = renderer_;
+  v.rendererOptions = rendererOptions_;
+  v.background = background_;
+  v.series = series;
+  return v;
+}
+
+}  // namespace ptvr::viewer

@@ -1,0 +1,135 @@
+#pragma once
+// What the viewer shows, GL-free: the Scene (mesh, array, camera, transfer function,
+// iso-surfaces, light, volume, size), the parts of the transfer function the panel edits
+// (preset or file, scalar range, opacity scale), the renderer by name with its options,
+// the background, and the two switches a script sets (loop, moving).
+//
+// The panel and the script runner change it through the same setters, which validate
+// (an Error names the key and lists what is valid) and say what changed, so that the
+// viewer does only that: re-render, re-create the renderer, re-composite, or re-aim the
+// series' prefetching. set(key, value) takes every `set` key; the typed setters are what
+// set() calls after parsing, for the panel's sliders and editors.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/Camera.h"
+#include "core/IsoSurface.h"
+#include "core/TransferFunction.h"
+#include "render/Renderer.h"
+#include "render/Scene.h"
+#include "scene/ViewArgs.h"
+
+namespace ptvr::viewer {
+
+using RendererEntries = std::map<std::string, RendererRegistry::Entry>;
+
+// What a change asks of the viewer, as bits.
+enum Change : unsigned {
+  kNoChange = 0,
+  kImage = 1u << 0,      // render again
+  kRenderer = 1u << 1,   // create the renderer again (then render)
+  kComposite = 1u << 2,  // composite the last image over the background again; no render
+  kLoop = 1u << 3,       // the series' looping changed: what to prefetch
+  kMoving = 1u << 4,     // the scheduler's "interacting" flag follows moving()
+};
+using Changes = unsigned;
+
+// What the view may be set to: the renderers with what they declare (RendererRegistry's
+// entries: sorter use, params) and the sorter names. Passed in so that tests can declare
+// their own and the view needs no GL library for the sorter list.
+struct ViewChoices {
+  const RendererEntries* renderers = nullptr;
+  std::vector<std::string> sorters;
+};
+
+// The view a session starts from.
+struct ViewStart {
+  Scene scene;             // makeScene() with the command line's options
+  Camera defaultCamera;    // reset(): makeScene()'s camera without the camera options
+  std::string tfName = "default";
+  std::string renderer;
+  RendererOptions rendererOptions;
+  glm::vec3 background{0.0f};
+  bool arrayGiven = false;  // --array was given (scene::ViewArgs::arrayGiven)
+};
+
+class ViewState {
+public:
+  ViewState(const ViewStart& start, ViewChoices choices);
+
+  // `set KEY VALUE` of a script, and the panel's combos. Throws Error naming the key.
+  Changes set(const std::string& key, const std::string& value);
+
+  // The typed setters; each validates (Error) and returns what changed.
+  Changes setTf(const std::string& nameOrFile);
+  Changes setOpacityScale(double scale);            // > 0: multiplies every attenuation
+  Changes setRange(double lo, double hi);           // the transfer function's scalar range
+  Changes setArray(std::size_t index);              // and fits the range to it
+  Changes setRenderer(const std::string& name);
+  Changes setSorter(const std::string& name);
+  Changes setParam(const std::string& key, const std::string& value);
+  Changes setIsoSurfaces(std::vector<IsoSurface> surfaces);
+  Changes setLight(const Light& light);
+  Changes setVolume(bool on);
+  Changes setBackground(glm::vec3 rgb);
+  Changes setLoop(bool on);
+  Changes setMoving(bool on);
+
+  // Camera moves (CameraControl.h), each refitting the clipping range to the mesh.
+  Changes orbit(double azimuthDegrees, double elevationDegrees);
+  Changes pan(double dx, double dy);
+  Changes zoom(double factor);
+  Changes resetCamera();  // the default camera (key `r`, a script's `reset`)
+  // The window's framebuffer size; the image is rendered at it.
+  Changes setSize(int width, int height);
+  // A series step on screen (its mesh, or a new one after a topology change, when the
+  // bounds may differ too).
+  Changes showMesh(const TetMesh& mesh, bool topologyChanged);
+
+  const Scene& scene() const { return scene_; }
+  const std::string& tfName() const { return tfName_; }
+  double opacityScale() const { return opacityScale_; }
+  double rangeLo() const { return rangeLo_; }
+  double rangeHi() const { return rangeHi_; }
+  glm::vec3 background() const { return background_; }
+  bool loop() const { return loop_; }
+  bool moving() const { return moving_; }
+  const std::string& renderer() const { return renderer_; }
+  const RendererOptions& rendererOptions() const { return rendererOptions_; }
+  const RendererRegistry::Entry* rendererEntry() const;  // null: not a registered name
+  const ViewChoices& choices() const { return choices_; }
+  // The sorter the renderer draws with (its default when none was set); empty when the
+  // renderer takes no sorter.
+  std::string sorter() const;
+  // The value of a parameter the renderer declares (its default when none was set).
+  std::string param(const RendererParam& p) const;
+  // The options to create the renderer with: only the params it declares (the others were
+  // set for another renderer, which they stay for), no sorter when it takes none.
+  RendererOptions rendererOptionsToCreate() const;
+  // The view as `ptvr render` options (scene/ViewArgs.h); `series`: see ViewArgs::series.
+  scene::ViewArgs viewArgs(bool series) const;
+
+private:
+  Changes applyTf();
+  Changes cameraChanged();
+
+  Scene scene_;
+  Camera defaultCamera_;
+  std::string tfName_;
+  TransferFunction baseTf_;  // as loaded; scene_.tf is it rescaled and scaled
+  double unitDistance_;
+  double rangeLo_, rangeHi_;
+  double opacityScale_ = 1.0;
+  glm::vec3 background_;
+  std::string renderer_;
+  RendererOptions rendererOptions_;
+  bool arrayGiven_;
+  bool loop_ = true, moving_ = false;
+  ViewChoices choices_;
+};
+
+}  // namespace ptvr::viewer
