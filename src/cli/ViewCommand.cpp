@@ -10,7 +10,9 @@
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "core/Error.h"
+#include "core/JoinNames.h"
 #include "io/Series.h"
+#include "viewer/Script.h"
 #include "viewer/Viewer.h"
 
 namespace ptvr::cli {
@@ -84,10 +86,10 @@ Run addViewCommand(CLI::App& app) {
                       kSeriesForms);
   const char* vg = "Viewer";
   cmd->add_option("--script", o->script,
-                  "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, "
-                  "set tf|sorter|renderer|interp|integrate|opacity|moving|iso|light|volume|loop VALUE, "
-                  "step K, play N (a series), wait-frames N, "
-                  "screenshot PATH, window-shot PATH, camera-out, quit")
+                  "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, set " +
+                      joinNames(viewer::scriptSetKeys(RendererRegistry::instance().entries()), "|") +
+                      " VALUE, step K, play N (a series), wait-frames N, "
+                      "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);
   cmd->add_flag("--camera-out", o->cameraOut,
                 "At exit, print the current camera (and --size) as CLI options on stdout")

@@ -2,7 +2,7 @@
 # scheduling) are a library of their own so that their tests need no display.
 # StepLoader (a series' steps decoded on a thread of its own) is GL-free too.
 find_package(Threads REQUIRED)
-add_library(ptvr_viewer_control STATIC CameraControl.cpp Script.cpp StepLoader.cpp ViewState.cpp)
+add_library(ptvr_viewer_control STATIC CameraControl.cpp Script.cpp StepLoader.cpp ViewKeys.cpp ViewState.cpp)
 target_include_directories(ptvr_viewer_control PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_viewer_control PUBLIC ptvr_scene ptvr_play ptvr_io ptvr_render ptvr_core glm::glm
   PRIVATE ptvr_warnings Threads::Threads)

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "core/Error.h"
-#include "core/IsoSurface.h"
 #include "core/JoinNames.h"
 
 namespace ptvr::viewer {
@@ -42,15 +41,10 @@ void expectArgs(const std::string& where, const std::vector<std::string>& w, std
 
 }  // namespace
 
-const std::vector<std::string>& scriptSetKeys() {
-  static const std::vector<std::string> keys = {"tf",     "sorter",    "renderer",
-                                                "interp", "integrate", "opacity",
-                                                "moving", "iso",       "light",
-                                                "volume", "loop"};
-  return keys;
-}
+std::vector<std::string> scriptSetKeys(const RendererEntries& renderers) { return setKeys(renderers); }
 
-std::vector<ScriptAction> parseScript(const std::string& text, const std::string& source) {
+std::vector<ScriptAction> parseScript(const std::string& text, const std::string& source,
+                                      const RendererEntries& renderers) {
   std::vector<ScriptAction> actions;
   std::istringstream in(text);
   std::string line;
@@ -82,24 +76,18 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       expectArgs(act.where, w, 0, "reset");
       act.kind = K::Reset;
     } else if (verb == "set") {
-      const std::string keys = joinNames(scriptSetKeys());
-      if (w.size() != 3) throw Error(act.where + ": set takes 2 arguments: set KEY VALUE (KEY: " + keys + ")");
+      if (w.size() != 3)
+        throw Error(act.where + ": set takes 2 arguments: set KEY VALUE (KEY: " +
+                    joinNames(scriptSetKeys(renderers)) + ")");
       act.kind = K::Set;
       act.key = w[1];
       act.text = w[2];
-      bool known = false;
-      for (const auto& k : scriptSetKeys()) known = known || k == act.key;
-      if (!known) throw Error(act.where + ": set: unknown key '" + act.key + "'; valid: " + keys);
-      for (const char* onOff : {"moving", "volume", "loop"})
-        if (act.key == onOff && act.text != "on" && act.text != "off")
-          throw Error(act.where + ": set " + act.key + ": expected on or off, got '" + act.text + "'");
-      // iso and light are checked here, so a typo fails before the window opens; "none"
-      // removes every iso-surface.
-      if (act.key == "iso" && act.text != "none") parseIsoSurfaces(act.where + ": set iso", act.text);
-      if (act.key == "light") parseLight(act.where + ": set light", act.text);
-      if (act.key == "opacity") {
-        act.a = number(act.where, "set opacity", act.text);
-        if (!(act.a > 0)) throw Error(act.where + ": set opacity: the scale must be positive, got " + act.text);
+      // Checked here, so that a typo fails before the window opens.
+      try {
+        checkSet(renderers, act.key, act.text);
+        if (act.key == "opacity") act.a = parseOpacityScale(act.text);
+      } catch (const Error& e) {
+        throw Error(act.where + ": " + e.what());
       }
     } else if (verb == "wait-frames") {
       expectArgs(act.where, w, 1, "wait-frames N");
@@ -134,12 +122,12 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
   return actions;
 }
 
-std::vector<ScriptAction> readScript(const std::string& path) {
+std::vector<ScriptAction> readScript(const std::string& path, const RendererEntries& renderers) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("readScript: " + path + ": cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseScript(text.str(), path);
+  return parseScript(text.str(), path, renderers);
 }
 
 }  // namespace ptvr::viewer

@@ -8,7 +8,8 @@
 //   set tf NAME          transfer-function preset (fitted to the current scalar range)
 //   set sorter NAME      visibility sorter
 //   set renderer NAME    renderer
-//   set interp|integrate VALUE   renderer mode
+//   set PARAM VALUE      a renderer parameter the registry declares (interp, integrate,
+//                        cull for hapt): one of its declared values
 //   set opacity F        opacity scale, F > 0
 //   set iso V1[:COLOUR[:OPACITY]],…   replace the iso-surfaces (the --iso syntax); none clears
 //   set light headlight|X,Y,Z[:A,D,S,N]   the iso-surfaces' light (the --light syntax)
@@ -27,9 +28,13 @@
 //   quit                 end the session
 // Parse errors are Error("<file>:<line>: ..."); so are errors while running (an unknown
 // sorter, a step beyond the series, a step that cannot be read: step and play stop the
-// session there rather than skip it, unlike the panel and `ptvr play`).
+// session there rather than skip it, unlike the panel and `ptvr play`). The `set` keys
+// and what can be checked of their values without a view come from ViewKeys.h, so a
+// script is checked against the renderers' declaration before the window opens.
 #include <string>
 #include <vector>
+
+#include "viewer/ViewKeys.h"
 
 namespace ptvr::viewer {
 
@@ -40,17 +45,19 @@ struct ScriptAction {
   Kind kind = Kind::Quit;
   double a = 0, b = 0;   // orbit: az, el; zoom: factor; pan: dx, dy; wait-frames, play: N;
                          // step: K
-  std::string key;       // set: one of scriptSetKeys()
+  std::string key;       // set: one of scriptSetKeys(renderers)
   std::string text;      // set: value; screenshot / window-shot: path
   std::string where;     // "<file>:<line>", for messages about this action
 };
 
-// `source` names the text in messages (the file name).
-std::vector<ScriptAction> parseScript(const std::string& text, const std::string& source);
+// `source` names the text in messages (the file name); `renderers` declares the renderer
+// parameters `set` takes (RendererRegistry::instance().entries()).
+std::vector<ScriptAction> parseScript(const std::string& text, const std::string& source,
+                                      const RendererEntries& renderers);
 // Reads and parses a file; Error names the file when it cannot be read.
-std::vector<ScriptAction> readScript(const std::string& path);
+std::vector<ScriptAction> readScript(const std::string& path, const RendererEntries& renderers);
 
-// The `set` keys parseScript accepts.
-const std::vector<std::string>& scriptSetKeys();
+// The `set` keys parseScript accepts: setKeys(renderers).
+std::vector<std::string> scriptSetKeys(const RendererEntries& renderers);
 
 }  // namespace ptvr::viewer

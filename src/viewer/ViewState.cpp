@@ -19,18 +19,18 @@ ViewState::ViewState(const ViewStart& start, ViewChoices choices)
 }
 
 Changes ViewState::set(const std::string& key, const std::string& value) {
+  checkSet(*choices_.renderers, key, value);
   if (key == "tf") return setTf(value);
   if (key == "sorter") return setSorter(value);
   if (key == "renderer") return setRenderer(value);
-  if (key == "interp" || key == "integrate") return setParam(key, value);
-  if (key == "moving") return setMoving(value == "on");
-  if (key == "opacity") return setOpacityScale(std::stod(value));
+  if (key == "opacity") return setOpacityScale(parseOpacityScale(value));
+  if (key == "moving") return setMoving(parseOnOff(key, value));
+  if (key == "volume") return setVolume(parseOnOff(key, value));
+  if (key == "loop") return setLoop(parseOnOff(key, value));
   if (key == "iso")
     return setIsoSurfaces(value == "none" ? std::vector<IsoSurface>{} : parseIsoSurfaces("set iso", value));
   if (key == "light") return setLight(parseLight("set light", value));
-  if (key == "volume") return setVolume(value != "off");
-  if (key == "loop") return setLoop(value == "on");
-  return kNoChange;
+  return setParam(key, value);  // checkSet knows no other keys
 }
 
 Changes ViewState::applyTf() {
@@ -98,6 +98,23 @@ Changes ViewState::setSorter(const std::string& name) {
 }
 
 Changes ViewState::setParam(const std::string& key, const std::string& value) {
+  std::vector<std::string> valid = declaredValues(*choices_.renderers, key);
+  std::string owner;
+  if (const auto* entry = rendererEntry())
+    for (const auto& p : entry->params)
+      if (p.key == key) {
+        valid = p.values;
+        owner = " for renderer " + renderer_;
+      }
+  if (valid.empty()) {
+    std::vector<std::string> keys;
+    for (const auto& [name, entry] : *choices_.renderers)
+      for (const auto& p : entry.params)
+        if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) keys.push_back(p.key);
+    throw Error("set: '" + key + "' is no renderer parameter; valid: " + joinNames(keys));
+  }
+  if (std::find(valid.begin(), valid.end(), value) == valid.end())
+    throw Error("set " + key + ": unknown value '" + value + "'" + owner + "; valid: " + joinNames(valid));
   rendererOptions_.params[key] = value;
   return kRenderer;
 }

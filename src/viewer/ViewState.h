@@ -22,10 +22,9 @@
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "scene/ViewArgs.h"
+#include "viewer/ViewKeys.h"
 
 namespace ptvr::viewer {
-
-using RendererEntries = std::map<std::string, RendererRegistry::Entry>;
 
 // What a change asks of the viewer, as bits.
 enum Change : unsigned {
@@ -61,7 +60,9 @@ class ViewState {
 public:
   ViewState(const ViewStart& start, ViewChoices choices);
 
-  // `set KEY VALUE` of a script, and the panel's combos. Throws Error naming the key.
+  // `set KEY VALUE` of a script, and the panel's combos: any of setKeys(), checked by
+  // checkSet() and then by the setter below. An unknown key or value is an Error that
+  // names the key and lists the valid ones; nothing is dropped.
   Changes set(const std::string& key, const std::string& value);
 
   // The typed setters; each validates (Error) and returns what changed.
@@ -71,6 +72,8 @@ public:
   Changes setArray(std::size_t index);              // and fits the range to it
   Changes setRenderer(const std::string& name);
   Changes setSorter(const std::string& name);
+  // A declared renderer parameter: one of the current renderer's values when it declares
+  // the key, else one of another renderer's (kept for when that one is chosen).
   Changes setParam(const std::string& key, const std::string& value);
   Changes setIsoSurfaces(std::vector<IsoSurface> surfaces);
   Changes setLight(const Light& light);

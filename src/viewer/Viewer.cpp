@@ -48,7 +48,7 @@ public:
   explicit Viewer(const ViewerConfig& config)
       : config_(config), state_(viewStart(config), {&RendererRegistry::instance().entries(), sorterNames()}),
         scheduler_(config.interactiveScale) {
-    if (!config.scriptPath.empty()) script_ = readScript(config.scriptPath);
+    if (!config.scriptPath.empty()) script_ = readScript(config.scriptPath, RendererRegistry::instance().entries());
     if (config.series) startSeries(*config.series);
     window_ = createWindowContext(state_.scene().width, state_.scene().height, "ptvr view: " + config.title,
                                   /*visible=*/true, defaultGLDebug());

@@ -1,7 +1,7 @@
 # The viewer: GL-free camera moves, scripts and scheduling (cpu), and a scripted window
 # session under Xvfb compared with the headless render of the same view (gl).
 ptvr_add_test(viewer_control_test LABELS cpu
-  SOURCES CameraControlTest.cpp ScriptTest.cpp FrameSchedulerTest.cpp StepLoaderTest.cpp
+  SOURCES CameraControlTest.cpp ScriptTest.cpp FrameSchedulerTest.cpp StepLoaderTest.cpp ViewStateTest.cpp
   LIBS ptvr_viewer_control ptvr_io)
 if(NOT TARGET ptvr_viewer)
   return()

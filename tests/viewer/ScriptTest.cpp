@@ -3,10 +3,15 @@
 
 #include "core/Error.h"
 #include "viewer/Script.h"
+#include "TestRenderers.h"
 
 using namespace ptvr;
 using namespace ptvr::viewer;
 using K = ScriptAction::Kind;
+
+namespace {
+const RendererEntries kRenderers = test::testRenderers();
+}  // namespace
 
 TEST(ScriptTest, ParsesEveryAction) {
   const auto a = parseScript(
@@ -24,7 +29,7 @@ TEST(ScriptTest, ParsesEveryAction) {
       "window-shot win.png\n"
       "camera-out\n"
       "quit\n",
-      "s.txt");
+      "s.txt", kRenderers);
   ASSERT_EQ(a.size(), 12u);
   EXPECT_EQ(a[0].kind, K::Orbit);
   EXPECT_EQ(a[0].a, 30);
@@ -53,7 +58,7 @@ TEST(ScriptTest, ParsesEveryAction) {
 namespace {
 std::string errorOf(const std::string& text) {
   try {
-    parseScript(text, "s.txt");
+    parseScript(text, "s.txt", kRenderers);
   } catch (const Error& e) {
     return e.what();
   }
@@ -72,7 +77,7 @@ TEST(ScriptTest, ErrorsNameFileAndLine) {
             "s.txt:1: wait-frames: N must be a whole number in 0..1000000, got 1.5");
   EXPECT_EQ(errorOf("set colour red\n"),
             "s.txt:1: set: unknown key 'colour'; valid: tf, sorter, renderer, interp, integrate, "
-            "opacity, moving, iso, light, volume, loop");
+            "cull, opacity, moving, iso, light, volume, loop");
   EXPECT_EQ(errorOf("set moving maybe\n"), "s.txt:1: set moving: expected on or off, got 'maybe'");
   EXPECT_EQ(errorOf("set volume maybe\n"), "s.txt:1: set volume: expected on or off, got 'maybe'");
   EXPECT_EQ(errorOf("set iso 0.5:mauve\n").rfind("s.txt:1: set iso: '0.5:mauve': item 1", 0), 0u)
@@ -85,7 +90,7 @@ TEST(ScriptTest, ErrorsNameFileAndLine) {
 }
 
 TEST(ScriptTest, ParsesTimeSeriesActions) {
-  const auto a = parseScript("step 3\nplay 5\nset loop off\nset loop on\nstep 0\n", "t.txt");
+  const auto a = parseScript("step 3\nplay 5\nset loop off\nset loop on\nstep 0\n", "t.txt", kRenderers);
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a[0].kind, K::Step);
   EXPECT_EQ(a[0].a, 3);
@@ -110,9 +115,30 @@ TEST(ScriptTest, TimeSeriesErrorsNameFileAndLine) {
 
 TEST(ScriptTest, MissingFileIsNamed) {
   try {
-    readScript("/nonexistent/s.txt");
+    readScript("/nonexistent/s.txt", kRenderers);
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "readScript: /nonexistent/s.txt: cannot open the file");
   }
+}
+
+// The renderer parameters `set` takes are the declared ones, each checked against its
+// declared values before the window opens.
+TEST(ScriptTest, RendererParametersComeFromTheDeclaration) {
+  const auto a = parseScript("set cull off\nset interp hapt\nset integrate preint\n", "p.txt", kRenderers);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0].key, "cull");
+  EXPECT_EQ(a[0].text, "off");
+  EXPECT_EQ(errorOf("set cull maybe\n"), "s.txt:1: set cull: unknown value 'maybe'; valid: on, off");
+  EXPECT_EQ(errorOf("set integrate fast\n"),
+            "s.txt:1: set integrate: unknown value 'fast'; valid: ppi, table, preint, linear");
+  EXPECT_EQ(errorOf("set opacity x\n"), "s.txt:1: set opacity: 'x' is not a finite number");
+  EXPECT_EQ(errorOf("set opacity -1\n"), "s.txt:1: set opacity: the scale must be positive, got -1");
+
+  // Without a renderer that declares them, they are no keys at all.
+  const RendererEntries none;
+  EXPECT_EQ(scriptSetKeys(none),
+            (std::vector<std::string>{"tf", "sorter", "renderer", "opacity", "moving", "iso", "light", "volume",
+                                      "loop"}));
+  EXPECT_THROW(parseScript("set cull off\n", "s.txt", none), Error);
 }
