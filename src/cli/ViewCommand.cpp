@@ -135,6 +135,9 @@ Run addViewCommand(CLI::App& app) {
     defaults.camera = scene::CameraOptions{};
     config.defaultCamera = scene::makeScene(shown, defaults).camera;
     config.tfName = view->tf.tf;
+    // --array names the array the view shows, except a series' --array GLOB, whose matches
+    // are the steps.
+    config.arrayGiven = !view->mesh.array.empty() && view->mesh.array.find_first_of("*?[") == std::string::npos;
     config.renderer = view->renderer;
     config.rendererOptions = scene::makeRendererOptions(*view);
     config.background = glm::vec3(scene::parseBackground(view->background));

@@ -1,10 +1,7 @@
 #include "viewer/Viewer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -19,19 +16,17 @@
 
 #include "core/Clock.h"
 #include "core/Error.h"
-#include "core/JoinNames.h"
 #include "gl/WindowContext.h"
 #include "image/ImageIO.h"
-#include "io/Series.h"
-#include "play/RangeScan.h"
 #include "sort/Sorter.h"
-#include "play/StepMesh.h"
 #include "viewer/CameraControl.h"
 #include "viewer/ContextSwitch.h"
+#include "viewer/FrameInfo.h"
 #include "viewer/FrameScheduler.h"
 #include "viewer/ImagePresenter.h"
-#include "viewer/Script.h"
-#include "viewer/StepLoader.h"
+#include "viewer/Panel.h"
+#include "viewer/ScriptRunner.h"
+#include "viewer/SeriesPlayback.h"
 #include "viewer/ViewState.h"
 
 namespace ptvr::viewer {
@@ -42,22 +37,35 @@ namespace {
 // step; afterwards the reduced-resolution image is refined.
 constexpr double kInteractionSettleSeconds = 0.25;
 
+ViewStart viewStart(const ViewerConfig& c) {
+  ViewStart v;
+  v.scene = c.start;
+  v.defaultCamera = c.defaultCamera;
+  v.tfName = c.tfName;
+  v.renderer = c.renderer;
+  v.rendererOptions = c.rendererOptions;
+  v.background = c.background;
+  v.arrayGiven = c.arrayGiven;
+  return v;
+}
 
-class Viewer {
+// The window, its event loop and the frames: the view (ViewState) is rendered by the
+// registry's renderer, presented, and the panel (Panel) drawn over it; a script
+// (ScriptRunner) and a series (SeriesPlayback) advance once per loop iteration.
+class Viewer : private ScriptHost {
 public:
   explicit Viewer(const ViewerConfig& config)
       : config_(config), state_(viewStart(config), {&RendererRegistry::instance().entries(), sorterNames()}),
-        scheduler_(config.interactiveScale) {
-    if (!config.scriptPath.empty()) script_ = readScript(config.scriptPath, RendererRegistry::instance().entries());
+        scheduler_(config.interactiveScale), panel_(!config.start.isoSurfaces.empty()) {
+    if (!config.scriptPath.empty())
+      script_ = ScriptRunner(readScript(config.scriptPath, RendererRegistry::instance().entries()));
     if (config.series) startSeries(*config.series);
     window_ = createWindowContext(state_.scene().width, state_.scene().height, "ptvr view: " + config.title,
                                   /*visible=*/true, defaultGLDebug());
     auto* w = static_cast<GLFWwindow*>(window_->window());
     // Ours first: ImGui's backend chains to the callbacks installed before it.
     glfwSetWindowUserPointer(w, this);
-    glfwSetCursorPosCallback(w, [](GLFWwindow* win, double x, double y) {
-      self(win).onCursor(x, y);
-    });
+    glfwSetCursorPosCallback(w, [](GLFWwindow* win, double x, double y) { self(win).onCursor(x, y); });
     glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int mods) {
       self(win).onButton(button, action, mods);
     });
@@ -82,31 +90,27 @@ public:
     }
   }
 
-  ~Viewer() { shutdown(); }
+  ~Viewer() override { shutdown(); }
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;
 
   int run() {
     while (!quit_ && !window_->shouldClose()) {
-      const bool busy = (scriptPos_ < script_.size() && !scriptWaiting()) || waitFrames_ > 0 ||
-                        scheduler_.next() || scheduler_.interacting();
+      const bool busy = script_.ready(series_.get(), scheduler_) || scheduler_.next() || scheduler_.interacting();
       if (busy)
         glfwPollEvents();
       else
-        glfwWaitEventsTimeout(idleTimeout());
+        glfwWaitEventsTimeout(series_ ? series_->idleTimeout() : 0.25);
       updateInteracting();
-      checkResize();
-      updateSeries();
-      if (scriptWait_ && !scriptWaiting()) scriptWait_ = false;
-      if (waitFrames_ > 0)
-        --waitFrames_;
-      else if (scriptPos_ < script_.size() && !scriptWaiting())
-        runAction(script_[scriptPos_++]);
+      const auto [width, height] = windowSize();
+      apply(state_.setSize(width, height));
+      if (series_) series_->update(scheduler_);
+      script_.tick(state_, series_.get(), scheduler_, *this);
       if (quit_) break;
       if (const auto scale = scheduler_.next()) renderFrame(*scale);
       drawWindow();
     }
-    if (config_.cameraOut) printCamera();
+    if (config_.cameraOut) cameraOut();
     return 0;
   }
 
@@ -129,27 +133,18 @@ private:
   }
   static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
 
-  std::string arrayName() const {
-    const Scene& s = state_.scene();
-    return s.mesh->arrays.empty() ? std::string("(none)") : s.mesh->arrays[s.array].name;
-  }
   void framebufferSize(int& w, int& h) const {
     window_->framebufferSize(w, h);
     w = std::max(w, 1);
     h = std::max(h, 1);
   }
-
-  // --- state changes -------------------------------------------------------------
-  static ViewStart viewStart(const ViewerConfig& c) {
-    ViewStart v;
-    v.scene = c.start;
-    v.defaultCamera = c.defaultCamera;
-    v.tfName = c.tfName;
-    v.renderer = c.renderer;
-    v.rendererOptions = c.rendererOptions;
-    v.background = c.background;
-    return v;
+  std::pair<int, int> windowSize() const {
+    int w = 0, h = 0;
+    framebufferSize(w, h);
+    return {w, h};
   }
+
+  // --- changes of the view ----------------------------------------------------------
   void createRenderer() {
     releaseCurrentContexts();
     renderer_.reset();
@@ -163,18 +158,18 @@ private:
     scheduler_.invalidate();
   }
   // Carries out what a change of the view asks for.
-  void apply(Changes c) {
+  void apply(Changes c) override {
     if (c & kRenderer) createRenderer();
     if (c & (kImage | kRenderer)) scheduler_.invalidate();
     // Only the compositing changes: re-upload, never re-render.
-    if ((c & kComposite) && !fullImage_.pixels.empty() && lastScale_ == 1.0)
+    if ((c & kComposite) && !fullImage_.pixels.empty() && frame_.scale == 1.0)
       presenter_->upload(fullImage_, state_.background());
     if (c & kMoving) scheduler_.setInteracting(state_.moving());
-    if (c & kLoop) requestSteps();
+    if ((c & kLoop) && series_) series_->setLoop(state_.loop());
   }
   // The one way a `set` reaches the view, from the panel and from scripts. A renderer that
   // cannot be created leaves the view as it was (and the old renderer running).
-  void set(const std::string& key, const std::string& value) {
+  void set(const std::string& key, const std::string& value) override {
     const ViewState before = state_;
     const Changes c = state_.set(key, value);
     try {
@@ -185,156 +180,47 @@ private:
       throw;
     }
   }
+  // Panel and key actions that can fail (a renderer that cannot start) show the message
+  // instead of ending the session.
+  template <class F>
+  void runGuarded(F&& f) {
+    try {
+      f();
+      message_.clear();
+    } catch (const Error& e) {
+      showMessage(e.what());
+      useWindow();
+    }
+  }
+  void showMessage(const std::string& m) {
+    message_ = m;
+    std::cerr << "ptvr view: " << m << "\n";
+  }
 
-  // --- the time series -------------------------------------------------------------
+  // --- the time series ---------------------------------------------------------------
   void startSeries(const Series& series) {
-    series_ = &series;
-    seriesMesh_ = std::make_unique<StepMesh>(series);
-    apply(state_.showMesh(seriesMesh_->mesh(), false));
-    step_ = position_ = series.baseStep();
-    loader_ = std::make_unique<StepLoader>(series);
-    if (config_.tfRange == "global") {
-      std::vector<std::size_t> all(series.size());
-      for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-      scan_ = std::async(std::launch::async, [&series, all] { return scanSeriesRange(series, all); });
-    }
-    requestSteps();
-  }
-  std::size_t stepCount() const { return series_ ? series_->size() : 1; }
-  // The step after (dir +1) or before (dir -1) k, wrapping around when looping.
-  std::optional<std::size_t> following(std::size_t k, int dir) const {
-    const std::size_t n = stepCount();
-    if (dir > 0) {
-      if (k + 1 < n) return k + 1;
-      return state_.loop() && n > 1 ? std::optional<std::size_t>(0) : std::nullopt;
-    }
-    if (k > 0) return k - 1;
-    return state_.loop() && n > 1 ? std::optional<std::size_t>(n - 1) : std::nullopt;
-  }
-  // Asks for step k; it is shown once decoded: at once when it already is, else by a
-  // later updateSeries (a script's step always waits for updateSeries, whose errors name
-  // the script line).
-  void goTo(std::size_t k, bool takeNow = true) {
-    if (!series_) return;
-    target_ = k;
-    position_ = k;
-    targetSince_ = Clock::now();
-    targetTried_ = false;
-    if (takeNow) takeTarget();
-    if (target_) requestSteps();
-  }
-  void stepBy(int dir) {
-    playing_ = false;
-    if (const auto k = following(position_, dir)) goTo(*k);
-  }
-  void togglePlay() {
-    if (!series_) return;
-    playing_ = !playing_;
-    nextDue_ = Clock::now();
-    requestSteps();
-  }
-  // What the loader should decode, most urgent first: the step asked for, then the next
-  // steps in playing order (kPrefetchAhead of them), and the one before when paused (so
-  // that stepping either way finds its step decoded).
-  void requestSteps() {
-    if (!loader_) return;
-    constexpr int kPrefetchAhead = 2;
-    std::vector<std::size_t> wanted;
-    if (target_) wanted.push_back(*target_);
-    std::size_t k = position_;
-    for (int i = 0; i < kPrefetchAhead; ++i) {
-      const auto n = following(k, +1);
-      if (!n) break;
-      wanted.push_back(k = *n);
-    }
-    if (!playing_ && scriptPlayLeft_ == 0)
-      if (const auto p = following(position_, -1)) wanted.push_back(*p);
-    loader_->want(wanted);
-  }
-  // Shows the step asked for if it has been decoded; never waits.
-  void takeTarget() {
-    if (!target_) return;
-    std::optional<PrefetchItem> item = loader_->take(*target_);
-    // I/O wait: how long the loop had to go on without the step, from the first time it
-    // looked for it (0 when the loader had it ready).
-    const bool first = !targetTried_;
-    targetTried_ = true;
-    if (!item) {
-      if (first) targetSince_ = Clock::now();
-      return;
-    }
-    ioWait_ = first ? 0.0 : secondsSince(targetSince_);
-    decode_ = item->decodeSeconds;
-    target_.reset();
-    requestSteps();
-    if (!item->data) {
-      const std::string error = "step " + std::to_string(item->step) + ": " + item->error;
-      if (scriptWait_) throw Error(scriptWhere_ + ": " + error);
-      message_ = error;
-      std::cerr << "ptvr view: " << error << "\n";
-      return;
-    }
-    install(*item->data);
-  }
-  // The step's scalars into the mesh on screen, or a new mesh for a new topology
-  // (play/StepMesh.h, shared with the Player).
-  void install(StepData& data) {
-    const auto change = seriesMesh_->install(data);
-    apply(state_.showMesh(seriesMesh_->mesh(), change.has_value()));
-    if (change) {
-      message_ = "step " + std::to_string(data.step) + ": topology changed (" +
-                 std::to_string(change->oldCells) + " -> " + std::to_string(change->newCells) +
-                 " cells): everything uploaded again";
-      std::cerr << "ptvr view: " << message_ << "\n";
-      ++topologyChanges_;
-    }
-    step_ = data.step;
-  }
-  // Once per loop: the range scan, the step asked for, and playback (the next step is
-  // asked for once the current one has been rendered and, when the rate is capped, is due).
-  void updateSeries() {
-    if (!series_) return;
-    if (scan_.valid() && scan_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-      const RangeScan r = scan_.get();
+    SeriesPlayback::Events events;
+    events.shown = [this](const TetMesh& mesh, std::size_t, bool topologyChanged, const std::string& message) {
+      apply(state_.showMesh(mesh, topologyChanged));
+      if (!message.empty()) showMessage(message);
+    };
+    // A script's step that cannot be read ends the session at its line.
+    events.failed = [this](const std::string& error) {
+      if (const std::string* where = script_.waitingOn()) throw Error(*where + ": " + error);
+      showMessage(error);
+    };
+    events.scanned = [this](const RangeScan& r) {
       for (const auto& e : r.errors) std::cerr << "ptvr view: --tf-range global: skipped " << e << "\n";
-      if (r.scanned > 0) {
-        apply(state_.setRange(r.range.lo, r.range.hi));
-        std::cerr << "ptvr view: --tf-range global: [" << r.range.lo << ", " << r.range.hi << "] over "
-                  << r.scanned << " steps\n";
-      }
-    }
-    takeTarget();
-    const bool scripted = scriptPlayLeft_ > 0;
-    if (target_ || (!playing_ && !scripted) || scheduler_.next()) return;
-    if (!scripted && playRate_ > 0 && Clock::now() < nextDue_) return;
-    const auto k = following(position_, +1);
-    if (!k) {  // the last step, not looping
-      playing_ = false;
-      scriptPlayLeft_ = 0;
-      return;
-    }
-    if (scripted) --scriptPlayLeft_;
-    if (playRate_ > 0)
-      nextDue_ = std::max(nextDue_ + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(1.0 / playRate_)),
-                          Clock::now());
-    goTo(*k);
-  }
-  // A script's step / play waits until its steps are shown; any script waits for the
-  // global range scan (so that its images do not depend on the scan's speed).
-  bool scriptWaiting() const {
-    return series_ && (scan_.valid() || (scriptWait_ && (target_ || scriptPlayLeft_ > 0 || scheduler_.next())));
-  }
-  double idleTimeout() const {
-    if (!series_ || (!playing_ && !target_ && !scan_.valid() && scriptPlayLeft_ == 0)) return 0.25;
-    if (playing_ && !target_ && playRate_ > 0) {
-      const double due = std::chrono::duration<double>(nextDue_ - Clock::now()).count();
-      return std::clamp(due, 0.001, 0.25);
-    }
-    return 0.002;  // waiting for the loader or the scan
+      if (r.scanned == 0) return;
+      apply(state_.setRange(r.range.lo, r.range.hi));
+      std::cerr << "ptvr view: --tf-range global: [" << r.range.lo << ", " << r.range.hi << "] over " << r.scanned
+                << " steps\n";
+    };
+    series_ = std::make_unique<SeriesPlayback>(series, config_.tfRange == "global", std::move(events));
+    apply(state_.showMesh(series_->mesh(), false));
   }
 
-  // --- rendering -----------------------------------------------------------------
+  // --- rendering ---------------------------------------------------------------------
   void renderFrame(double scale) {
     Scene s = state_.scene();
     s.width = std::max(1, int(std::lround(s.width * scale)));
@@ -349,42 +235,36 @@ private:
       useWindow();
       throw;
     }
-    const double renderSeconds = secondsSince(t0);
+    frame_.renderSeconds = secondsSince(t0);
     useWindow();
     const auto t1 = Clock::now();
     presenter_->upload(image, state_.background());
     glFinish();  // so that the upload time is the upload's, not the next frame's
-    uploadSeconds_ = secondsSince(t1);
-    renderSeconds_ = renderSeconds;
-    lastStats_ = std::move(stats);
-    lastScale_ = scale;
-    ++framesRendered_;
-    if (scale == 1.0) {
+    frame_.presentSeconds = secondsSince(t1);
+    frame_.stats = std::move(stats);
+    frame_.scale = scale;
+    ++frame_.rendered;
+    if (scale == 1.0)
       fullImage_ = std::move(image);
-    } else {
-      ++reducedFrames_;
-    }
+    else
+      ++frame_.reduced;
     scheduler_.rendered(scale);
     if (config_.stats) printStats(s);
   }
   void printStats(const Scene& s) const {
     std::ostringstream os;
-    os << std::fixed << std::setprecision(2) << "frame " << framesRendered_ << ": " << s.width << "x"
-       << s.height << " (scale " << lastScale_ << "), render " << renderSeconds_ * 1e3
-       << " ms, present (composite + upload) " << uploadSeconds_ * 1e3 << " ms;";
+    os << std::fixed << std::setprecision(2) << "frame " << frame_.rendered << ": " << s.width << "x" << s.height
+       << " (scale " << frame_.scale << "), render " << frame_.renderSeconds * 1e3
+       << " ms, present (composite + upload) " << frame_.presentSeconds * 1e3 << " ms;";
     if (series_)
-      os << " step " << step_ << ", io wait " << ioWait_ * 1e3 << " ms, decode " << decode_ * 1e3 << " ms;";
-    for (const auto& [name, sec] : lastStats_.phases) os << " " << name << " " << sec * 1e3 << " ms";
+      os << " step " << series_->step() << ", io wait " << series_->ioWait() * 1e3 << " ms, decode "
+         << series_->decode() * 1e3 << " ms;";
+    for (const auto& [name, sec] : frame_.stats.phases) os << " " << name << " " << sec * 1e3 << " ms";
     std::cerr << os.str() << "\n";
   }
   const ImageRGBA& fullImage() {
     if (!scheduler_.current()) renderFrame(1.0);
     return fullImage_;
-  }
-  void screenshot(const std::string& path) {
-    writeImage(fullImage(), path, state_.background());
-    std::cerr << "ptvr view: wrote " << path << " (" << fullImage_.width << "x" << fullImage_.height
-              << ", the renderer's image)\n";
   }
 
   void drawWindow() {
@@ -399,7 +279,7 @@ private:
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    drawPanel();
+    const PanelRequests requests = panel_.draw(state_, series_.get(), scheduler_, frame_, message_);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (!pendingWindowShot_.empty()) {
@@ -408,367 +288,34 @@ private:
       pendingWindowShot_.clear();
     }
     window_->swapBuffers();
-    ++windowFrames_;
+    ++frame_.windowFrames;
+    carryOut(requests);
   }
-
-  // --- the panel -----------------------------------------------------------------
-  static bool combo(const char* label, std::string& value, const std::vector<std::string>& items,
-                    const char* emptyLabel = "(default)") {
-    bool changed = false;
-    if (ImGui::BeginCombo(label, value.empty() ? emptyLabel : value.c_str())) {
-      for (const auto& item : items) {
-        const bool selected = item == value;
-        if (ImGui::Selectable(item.empty() ? emptyLabel : item.c_str(), selected)) {
-          changed = item != value;
-          value = item;
-        }
-        if (selected) ImGui::SetItemDefaultFocus();
-      }
-      ImGui::EndCombo();
-    }
-    return changed;
-  }
-
-  void drawPanel() {
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.8f);
-    ImGui::Begin("ptvr view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::PushItemWidth(160);
-    drawTimePanel();
-    const auto& entries = RendererRegistry::instance().entries();
-    std::string name = state_.renderer();
-    if (combo("renderer", name, RendererRegistry::instance().names())) runGuarded([&] { set("renderer", name); });
-    if (const auto it = entries.find(state_.renderer()); it != entries.end()) {
-      if (it->second.usesSorter()) {
-        std::string sorter = state_.sorter();
-        if (combo("sorter", sorter, sorterNames())) runGuarded([&] { set("sorter", sorter); });
-      }
-      for (const auto& p : it->second.params) {
-        std::string v = state_.param(p);
-        if (combo(p.key.c_str(), v, p.values)) runGuarded([&] { set(p.key, v); });
-      }
-    }
-    ImGui::Separator();
-    std::vector<std::string> presets = TransferFunction::presetNames();
-    if (!TransferFunction::isPresetName(state_.tfName())) presets.insert(presets.begin(), state_.tfName());
-    std::string tf = state_.tfName();
-    if (combo("tf", tf, presets)) runGuarded([&] { set("tf", tf); });
-    float opacity = float(state_.opacityScale());
-    if (ImGui::SliderFloat("opacity scale", &opacity, 0.01f, 100.0f, "%.3g",
-                           ImGuiSliderFlags_Logarithmic) && opacity > 0) {
-      apply(state_.setOpacityScale(opacity));
-    }
-    float range[2] = {float(state_.rangeLo()), float(state_.rangeHi())};
-    const float speed = std::max(1e-6f, float(std::abs(state_.rangeHi() - state_.rangeLo())) * 0.002f);
-    if (ImGui::DragFloat2("scalar range", range, speed, 0, 0, "%.4g") && range[0] <= range[1])
-      apply(state_.setRange(range[0], range[1]));
-    const Scene& scene = state_.scene();
-    if (ImGui::Button("data range")) apply(state_.setArray(scene.array));
-    if (scene.mesh->arrays.size() > 1) {
-      std::vector<std::string> arrays;
-      for (const auto& a : scene.mesh->arrays) arrays.push_back(a.name);
-      std::string array = arrays[scene.array];
-      if (combo("array", array, arrays))
-        apply(state_.setArray(std::size_t(std::find(arrays.begin(), arrays.end(), array) - arrays.begin())));
-    } else {
-      ImGui::Text("array: %s", arrayName().c_str());
-    }
-    float bg[3] = {state_.background().r, state_.background().g, state_.background().b};
-    if (ImGui::ColorEdit3("background", bg)) apply(state_.setBackground({bg[0], bg[1], bg[2]}));
-    float iscale = float(scheduler_.interactiveScale());
-    if (ImGui::SliderFloat("interactive scale", &iscale, 0.1f, 1.0f, "%.2f")) {
+  // What the user asked for in the panel's frame.
+  void carryOut(const PanelRequests& r) {
+    apply(r.changes);
+    for (const auto& [key, value] : r.sets) runGuarded([&] { set(key, value); });
+    if (r.screenshot) runGuarded([&] { keyScreenshot(); });
+    if (r.interactiveScale) {
       const bool interacting = scheduler_.interacting();
-      scheduler_ = FrameScheduler(iscale);
+      scheduler_ = FrameScheduler(*r.interactiveScale);
       scheduler_.setInteracting(interacting);
     }
-    if (ImGui::Button("reset camera (r)")) apply(state_.resetCamera());
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot (s)")) runGuarded([&] { keyScreenshot(); });
-    ImGui::PopItemWidth();
-
-    drawIsoPanel();
-
-    if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) {
-      ImGui::Text("%d x %d at scale %.2f%s", int(std::lround(scene.width * lastScale_)),
-                  int(std::lround(scene.height * lastScale_)), lastScale_,
-                  scheduler_.interacting() ? " (moving)" : "");
-      for (const auto& [phase, sec] : lastStats_.phases) ImGui::Text("%-10s %8.2f ms", phase.c_str(), sec * 1e3);
-      ImGui::Text("%-10s %8.2f ms  (the renderer's wall time)", "render", renderSeconds_ * 1e3);
-      ImGui::Text("%-10s %8.2f ms  (composite + texture upload)", "present", uploadSeconds_ * 1e3);
-      if (series_) {
-        ImGui::Text("%-10s %8.2f ms  (step %zu: shown late by, waiting for the loader)", "io wait",
-                    ioWait_ * 1e3, step_);
-        ImGui::Text("%-10s %8.2f ms  (the loader thread's read + decode)", "decode", decode_ * 1e3);
-        if (topologyChanges_ > 0) ImGui::Text("topology changes %d", topologyChanges_);
-      }
-      for (const auto& [counter, v] : lastStats_.counters) ImGui::Text("%s: %.10g", counter.c_str(), v);
-      ImGui::Text("frames rendered %d (%d reduced), window frames %d", framesRendered_, reducedFrames_,
-                  windowFrames_);
-      ImGui::Text("cells %zu", scene.mesh->cellCount());
-      if (ImGui::Button("count visibility violations")) runGuarded([&] { countViolations(); });
-      if (!violations_.empty()) ImGui::TextUnformatted(violations_.c_str());
-    }
-    if (showHelp_ && ImGui::CollapsingHeader("keys (h)", ImGuiTreeNodeFlags_DefaultOpen))
-      ImGui::TextUnformatted(keyBindings().c_str());
-    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
-    ImGui::End();
-  }
-  // Time controls: the step and its time, play/pause, step, loop, scrub, the rate cap.
-  void drawTimePanel() {
-    if (!series_ || !ImGui::CollapsingHeader("time", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    const std::size_t n = series_->size();
-    ImGui::Text("step %zu of %zu (0..%zu), time %.6g", step_, n, n - 1, series_->step(step_).time);
-    if (ImGui::Button("|<")) {
-      playing_ = false;
-      goTo(0);
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("<")) stepBy(-1);
-    ImGui::SameLine();
-    if (ImGui::Button(playing_ ? "pause" : "play ")) togglePlay();
-    ImGui::SameLine();
-    if (ImGui::Button(">")) stepBy(+1);
-    ImGui::SameLine();
-    if (ImGui::Button(">|")) {
-      playing_ = false;
-      goTo(n - 1);
-    }
-    ImGui::SameLine();
-    bool loop = state_.loop();
-    if (ImGui::Checkbox("loop", &loop)) set("loop", loop ? "on" : "off");
-    int k = int(position_);
-    if (ImGui::SliderInt("step", &k, 0, int(n - 1)) && k >= 0 && std::size_t(k) != position_) goTo(std::size_t(k));
-    ImGui::SliderFloat("rate", &playRate_, 0.0f, 60.0f, playRate_ > 0 ? "%.1f steps/s" : "as fast as it renders");
-    if (target_) ImGui::Text("decoding step %zu ...", *target_);
-    if (scan_.valid()) ImGui::TextUnformatted("tf range: scanning every step ...");
-    ImGui::Text("%s: %s", series_->kindName().c_str(), series_->spec().c_str());
-    ImGui::Separator();
-  }
-  // Iso-surfaces: add, remove, drag the value; colour, opacity; the light; volume on/off.
-  void drawIsoPanel() {
-    // Open from the start when the command line gave iso-surfaces.
-    if (!ImGui::CollapsingHeader("iso-surfaces", config_.start.isoSurfaces.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
-      return;
-    const Scene& scene = state_.scene();
-    std::vector<IsoSurface> surfaces = scene.isoSurfaces;
-    Light light = scene.light;
-    bool changed = false;
-    bool volume = scene.volume;
-    if (ImGui::Checkbox("volume", &volume)) apply(state_.setVolume(volume));
-    const auto range = scene.mesh->range(scene.array);
-    const float speed = std::max(1e-6f, float(range.hi - range.lo) * 0.002f);
-    int remove = -1;
-    for (std::size_t i = 0; i < surfaces.size(); ++i) {
-      IsoSurface& iso = surfaces[i];
-      ImGui::PushID(int(i));
-      float value = float(iso.value);
-      ImGui::PushItemWidth(110);
-      if (ImGui::DragFloat("##value", &value, speed, range.lo, range.hi, "%.5g")) {
-        iso.value = value;
-        changed = true;
-      }
-      ImGui::SameLine();
-      float rgb[3] = {float(iso.color.r), float(iso.color.g), float(iso.color.b)};
-      if (ImGui::ColorEdit3("##colour", rgb, ImGuiColorEditFlags_NoInputs)) {
-        iso.color = {rgb[0], rgb[1], rgb[2]};
-        changed = true;
-      }
-      ImGui::SameLine();
-      float opacity = float(iso.opacity);
-      ImGui::PushItemWidth(70);
-      if (ImGui::SliderFloat("##opacity", &opacity, 0.f, 1.f, "a %.2f")) {
-        iso.opacity = opacity;
-        changed = true;
-      }
-      ImGui::PopItemWidth();
-      ImGui::PopItemWidth();
-      ImGui::SameLine();
-      if (ImGui::SmallButton("remove")) remove = int(i);
-      ImGui::PopID();
-    }
-    if (remove >= 0) {
-      surfaces.erase(surfaces.begin() + remove);
-      changed = true;
-    }
-    if (ImGui::Button("add iso-surface")) {
-      IsoSurface iso;
-      iso.value = 0.5 * (double(range.lo) + double(range.hi));
-      iso.color = isoPaletteColor(surfaces.size());
-      surfaces.push_back(iso);
-      changed = true;
-    }
-    bool head = light.headlight;
-    if (ImGui::Checkbox("headlight", &head)) {
-      light.headlight = head;
-      if (!head) light.position = scene.camera.position;
-      changed = true;
-    }
-    if (!light.headlight) {
-      float p[3] = {float(light.position.x), float(light.position.y),
-                    float(light.position.z)};
-      const float step = std::max(1e-6f, float(scene.mesh->bounds().radius()) * 0.01f);
-      if (ImGui::DragFloat3("light position", p, step)) {
-        light.position = {p[0], p[1], p[2]};
-        changed = true;
-      }
-      if (ImGui::Button("light at the camera")) {
-        light.position = scene.camera.position;
-        changed = true;
-      }
-    }
-    if (surfaces.empty() && !scene.volume) ImGui::TextUnformatted("(nothing to draw)");
-    if (changed) apply(state_.setIsoSurfaces(std::move(surfaces)) | state_.setLight(light));
-  }
-  void countViolations() {
-    const std::string name = state_.sorter();
-    if (name.empty()) {
-      violations_ = "this renderer draws in no sorted order";
-      return;
-    }
-    const auto v = countSorterViolations(name, *state_.scene().mesh, sortViewFrom(state_.scene().camera));
-    violations_ = !v ? name + ": not counted (a GL sorter; it sorts the same centroid keys as radix)"
-                     : name + ": " + std::to_string(v->faces) + " interior faces in the wrong order" +
-                           (v->exact ? " (exact for this mesh and view)" : "");
-  }
-  // Panel edits that can fail (a renderer that cannot start) show the message instead
-  // of ending the session.
-  template <class F>
-  void runGuarded(F&& f) {
-    try {
-      f();
-      message_.clear();
-    } catch (const Error& e) {
-      message_ = e.what();
-      std::cerr << "ptvr view: " << e.what() << "\n";
-      useWindow();
-    }
+    if (!r.error.empty()) showMessage(r.error);
   }
 
-  // --- input ---------------------------------------------------------------------
-  void onCursor(double x, double y) {
-    const double dx = x - cursorX_, dy = y - cursorY_;
-    cursorX_ = x;
-    cursorY_ = y;
-    if (drag_ == Drag::None || (dx == 0 && dy == 0)) return;
-    int ww = 1, wh = 1;
-    glfwGetWindowSize(static_cast<GLFWwindow*>(window_->window()), &ww, &wh);
-    ww = std::max(ww, 1);
-    wh = std::max(wh, 1);
-    Changes c = kNoChange;
-    switch (drag_) {
-      case Drag::Orbit:
-        c = state_.orbit(-dx / ww * kOrbitDegreesPerWindow, dy / wh * kOrbitDegreesPerWindow);
-        break;
-      case Drag::Pan:
-        c = state_.pan(dx / ww, -dy / wh);
-        break;
-      case Drag::Zoom:
-        c = state_.zoom(std::exp(-2.0 * dy / wh));
-        break;
-      case Drag::None:
-        break;
-    }
-    lastMotion_ = Clock::now();
-    scheduler_.setInteracting(true);
-    apply(c);
+  // --- what scripts and keys do beyond the view (ScriptHost) --------------------------
+  void screenshot(const std::string& path) override {
+    writeImage(fullImage(), path, state_.background());
+    std::cerr << "ptvr view: wrote " << path << " (" << fullImage_.width << "x" << fullImage_.height
+              << ", the renderer's image)\n";
   }
-  void onButton(int button, int action, int mods) {
-    if (action == GLFW_RELEASE) {
-      drag_ = Drag::None;
-      return;
-    }
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    if (button == GLFW_MOUSE_BUTTON_LEFT)
-      drag_ = (mods & GLFW_MOD_SHIFT) ? Drag::Pan : Drag::Orbit;
-    else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
-      drag_ = Drag::Pan;
-    else if (button == GLFW_MOUSE_BUTTON_RIGHT)
-      drag_ = Drag::Zoom;
-  }
-  void onScroll(double dy) {
-    if (ImGui::GetIO().WantCaptureMouse || dy == 0) return;
-    const Changes c = state_.zoom(std::pow(1.1, dy));
-    lastMotion_ = Clock::now();
-    scheduler_.setInteracting(true);
-    apply(c);
-  }
-  void onKey(int key, int action, int /*mods*/) {
-    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-    if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {  // held down: keeps stepping
-      stepBy(key == GLFW_KEY_LEFT ? -1 : +1);
-      return;
-    }
-    if (action != GLFW_PRESS) return;
-    switch (key) {
-      case GLFW_KEY_SPACE: togglePlay(); break;
-      case GLFW_KEY_R: apply(state_.resetCamera()); break;
-      case GLFW_KEY_S: runGuarded([&] { keyScreenshot(); }); break;
-      case GLFW_KEY_H:
-        showHelp_ = !showHelp_;
-        std::cout << keyBindings() << std::flush;
-        break;
-      case GLFW_KEY_Q:
-      case GLFW_KEY_ESCAPE: quit_ = true; break;
-      default: break;
-    }
-  }
+  void windowShot(const std::string& path) override { pendingWindowShot_ = path; }
+  void quit() override { quit_ = true; }
   void keyScreenshot() { screenshot(config_.screenshotPrefix + "-" + std::to_string(++screenshots_) + ".png"); }
-  void updateInteracting() {
-    if (!scheduler_.interacting() || state_.moving()) return;
-    if (secondsSince(lastMotion_) > kInteractionSettleSeconds) scheduler_.setInteracting(false);
-  }
-  void checkResize() {
-    int w = 0, h = 0;
-    framebufferSize(w, h);
-    apply(state_.setSize(w, h));
-  }
-
-  // --- the script ----------------------------------------------------------------
-  void runAction(const ScriptAction& a) {
-    using K = ScriptAction::Kind;
-    try {
-      switch (a.kind) {
-        case K::Orbit: apply(state_.orbit(a.a, a.b)); break;
-        case K::Zoom: apply(state_.zoom(a.a)); break;
-        case K::Pan: apply(state_.pan(a.a, a.b)); break;
-        case K::Reset: apply(state_.resetCamera()); break;
-        case K::Set: set(a.key, a.text); break;
-        case K::WaitFrames: waitFrames_ = int(a.a); break;
-        case K::Screenshot: screenshot(a.text); break;
-        case K::WindowShot: pendingWindowShot_ = a.text; break;
-        case K::CameraOut: printCamera(); break;
-        case K::Quit: quit_ = true; break;
-        case K::Step:
-          requireSeries(a);
-          if (std::size_t(a.a) >= stepCount())
-            throw Error("step: " + std::to_string(std::size_t(a.a)) + ": the series has " +
-                        std::to_string(stepCount()) + " steps (0.." + std::to_string(stepCount() - 1) + ")");
-          playing_ = false;
-          scriptWhere_ = a.where;
-          scriptWait_ = true;
-          goTo(std::size_t(a.a), /*takeNow=*/false);
-          break;
-        case K::Play:
-          requireSeries(a);
-          playing_ = false;
-          scriptWhere_ = a.where;
-          scriptWait_ = true;
-          scriptPlayLeft_ = int(a.a);
-          requestSteps();
-          break;
-      }
-    } catch (const Error& e) {
-      throw Error(a.where + ": " + e.what());
-    }
-  }
-  void requireSeries(const ScriptAction& a) const {
-    if (!series_)
-      throw Error(std::string(a.kind == ScriptAction::Kind::Step ? "step" : "play") +
-                  ": the viewer shows one mesh, not a time series");
-  }
   // The view as CLI options: the camera and size, and the iso-surfaces, light and volume
   // when they differ from the defaults (quoted for a POSIX shell).
-  void printCamera() const {
+  void cameraOut() override {
     const Scene& scene = state_.scene();
     std::cout << scene.camera.toOptions() << " --size " << scene.width << "," << scene.height;
     if (!scene.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene.isoSurfaces) << "'";
@@ -787,11 +334,83 @@ private:
     std::cout << std::endl;
   }
 
+  // --- input -------------------------------------------------------------------------
+  void onCursor(double x, double y) {
+    const double dx = x - cursorX_, dy = y - cursorY_;
+    cursorX_ = x;
+    cursorY_ = y;
+    if (drag_ == Drag::None || (dx == 0 && dy == 0)) return;
+    int ww = 1, wh = 1;
+    glfwGetWindowSize(static_cast<GLFWwindow*>(window_->window()), &ww, &wh);
+    ww = std::max(ww, 1);
+    wh = std::max(wh, 1);
+    Changes c = kNoChange;
+    switch (drag_) {
+      case Drag::Orbit: c = state_.orbit(-dx / ww * kOrbitDegreesPerWindow, dy / wh * kOrbitDegreesPerWindow); break;
+      case Drag::Pan: c = state_.pan(dx / ww, -dy / wh); break;
+      case Drag::Zoom: c = state_.zoom(std::exp(-2.0 * dy / wh)); break;
+      case Drag::None: break;
+    }
+    moved(c);
+  }
+  void onButton(int button, int action, int mods) {
+    if (action == GLFW_RELEASE) {
+      drag_ = Drag::None;
+      return;
+    }
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    if (button == GLFW_MOUSE_BUTTON_LEFT)
+      drag_ = (mods & GLFW_MOD_SHIFT) ? Drag::Pan : Drag::Orbit;
+    else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
+      drag_ = Drag::Pan;
+    else if (button == GLFW_MOUSE_BUTTON_RIGHT)
+      drag_ = Drag::Zoom;
+  }
+  void onScroll(double dy) {
+    if (ImGui::GetIO().WantCaptureMouse || dy == 0) return;
+    moved(state_.zoom(std::pow(1.1, dy)));
+  }
+  // A mouse camera move: rendered at the interactive scale until it settles.
+  void moved(Changes c) {
+    lastMotion_ = Clock::now();
+    scheduler_.setInteracting(true);
+    apply(c);
+  }
+  void onKey(int key, int action, int /*mods*/) {
+    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+    if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {  // held down: keeps stepping
+      if (series_) series_->stepBy(key == GLFW_KEY_LEFT ? -1 : +1);
+      return;
+    }
+    if (action != GLFW_PRESS) return;
+    switch (key) {
+      case GLFW_KEY_SPACE:
+        if (series_) series_->togglePlay();
+        break;
+      case GLFW_KEY_R: apply(state_.resetCamera()); break;
+      case GLFW_KEY_S: runGuarded([&] { keyScreenshot(); }); break;
+      case GLFW_KEY_H:
+        panel_.toggleHelp();
+        std::cout << keyBindings() << std::flush;
+        break;
+      case GLFW_KEY_Q:
+      case GLFW_KEY_ESCAPE: quit_ = true; break;
+      default: break;
+    }
+  }
+  void updateInteracting() {
+    if (!scheduler_.interacting() || state_.moving()) return;
+    if (secondsSince(lastMotion_) > kInteractionSettleSeconds) scheduler_.setInteracting(false);
+  }
+
   enum class Drag { None, Orbit, Pan, Zoom };
 
   ViewerConfig config_;
   ViewState state_;
   FrameScheduler scheduler_;
+  Panel panel_;
+  ScriptRunner script_;
+  std::unique_ptr<SeriesPlayback> series_;  // null: one mesh
 
   std::unique_ptr<WindowContext> window_;
   std::unique_ptr<ImagePresenter> presenter_;
@@ -799,36 +418,11 @@ private:
   int fbWidth_ = 1, fbHeight_ = 1;
 
   ImageRGBA fullImage_;
-  FrameStats lastStats_;
-  double renderSeconds_ = 0, uploadSeconds_ = 0, lastScale_ = 1.0;
-  int framesRendered_ = 0, reducedFrames_ = 0, windowFrames_ = 0, screenshots_ = 0;
-
-  std::vector<ScriptAction> script_;
-  std::size_t scriptPos_ = 0;
-  int waitFrames_ = 0;
+  FrameInfo frame_;
+  int screenshots_ = 0;
   std::string pendingWindowShot_;
-  bool quit_ = false, showHelp_ = false;
+  bool quit_ = false;
   std::string message_;
-  std::string violations_;
-
-  // The time series (config_.series): the mesh on screen is ours.
-  const Series* series_ = nullptr;
-  std::unique_ptr<StepMesh> seriesMesh_;
-  std::unique_ptr<StepLoader> loader_;
-  std::size_t step_ = 0;               // the step on screen
-  std::size_t position_ = 0;           // the step last asked for (playback goes on from it)
-  std::optional<std::size_t> target_;  // asked for, not decoded yet
-  Clock::time_point targetSince_ = Clock::now();
-  bool targetTried_ = false;           // takeTarget looked for target_ at least once
-  Clock::time_point nextDue_ = Clock::now();
-  bool playing_ = false;
-  float playRate_ = 10.0f;             // steps per second at most; 0: as fast as it renders
-  double ioWait_ = 0, decode_ = 0;     // of the step on screen
-  int topologyChanges_ = 0;
-  std::future<RangeScan> scan_;        // --tf-range global
-  int scriptPlayLeft_ = 0;             // a script's `play N`: steps still to show
-  bool scriptWait_ = false;            // a script's step / play is not done yet
-  std::string scriptWhere_;
 
   Drag drag_ = Drag::None;
   double cursorX_ = 0, cursorY_ = 0;

@@ -29,6 +29,7 @@ struct ViewerConfig {
   Scene start;              // the start view: makeScene() with the CLI options
   Camera defaultCamera;     // key `r`: makeScene()'s camera without camera options
   std::string tfName;       // --tf as given (a preset name or a file)
+  bool arrayGiven = false;  // --array named the array (the mesh need not start with the file's first)
   std::string renderer;     // registry name
   RendererOptions rendererOptions;
   glm::vec3 background{0, 0, 0};
