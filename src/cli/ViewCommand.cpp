@@ -92,7 +92,9 @@ Run addViewCommand(CLI::App& app) {
                       "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);
   cmd->add_flag("--camera-out", o->cameraOut,
-                "At exit, print the current camera (and --size) as CLI options on stdout")
+                "At exit, print the view as `ptvr render` options on stdout: the camera, --size and "
+                "every option that differs from its default (renderer parameters, transfer function, "
+                "iso-surfaces, light, background), so that the line renders the same picture")
       ->group(vg);
   cmd->add_option("--interactive-scale", o->interactiveScale,
                   "Image scale while the camera moves, refined to full size when it stops (1 = off)")

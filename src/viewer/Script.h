@@ -24,7 +24,9 @@
 //   wait-frames N        draw N more frames before the next action
 //   screenshot PATH      the renderer's full-resolution image (.png over the background, .exr)
 //   window-shot PATH     the window's back buffer, panel included (.png)
-//   camera-out           print the current camera as CLI options on stdout
+//   camera-out           print the view as `ptvr render` options on stdout: the camera,
+//                        --size and every option that differs from its default
+//                        (scene/ViewArgs.h)
 //   quit                 end the session
 // Parse errors are Error("<file>:<line>: ..."); so are errors while running (an unknown
 // sorter, a step beyond the series, a step that cannot be read: step and play stop the

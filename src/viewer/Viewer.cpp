@@ -313,26 +313,9 @@ private:
   void windowShot(const std::string& path) override { pendingWindowShot_ = path; }
   void quit() override { quit_ = true; }
   void keyScreenshot() { screenshot(config_.screenshotPrefix + "-" + std::to_string(++screenshots_) + ".png"); }
-  // The view as CLI options: the camera and size, and the iso-surfaces, light and volume
-  // when they differ from the defaults (quoted for a POSIX shell).
-  void cameraOut() override {
-    const Scene& scene = state_.scene();
-    std::cout << scene.camera.toOptions() << " --size " << scene.width << "," << scene.height;
-    if (!scene.isoSurfaces.empty()) std::cout << " --iso '" << formatIsoSurfaces(scene.isoSurfaces) << "'";
-    if (!scene.volume) std::cout << " --volume off";
-    const Light& l = scene.light;
-    const Light defaults;
-    if (!l.headlight || l.ambient != defaults.ambient || l.diffuse != defaults.diffuse ||
-        l.specular != defaults.specular || l.shininess != defaults.shininess) {
-      std::cout << std::setprecision(17) << " --light ";
-      if (l.headlight)
-        std::cout << "headlight";
-      else
-        std::cout << l.position.x << "," << l.position.y << "," << l.position.z;
-      std::cout << ":" << l.ambient << "," << l.diffuse << "," << l.specular << "," << l.shininess;
-    }
-    std::cout << std::endl;
-  }
+  // The view as `ptvr render` options (scene/ViewArgs.h): a render of the line is this
+  // view, renderer parameters, transfer function and background included.
+  void cameraOut() override { std::cout << scene::formatViewArgs(state_.viewArgs(series_ != nullptr)) << std::endl; }
 
   // --- input -------------------------------------------------------------------------
   void onCursor(double x, double y) {

@@ -1,9 +1,11 @@
 # The viewer's screenshot equals the headless `ptvr render` of the same view.
 # Runs `ptvr view` in a real GLFW window (under `xvfb-run -a` when DISPLAY is unset) with
-# a script that orbits, zooms, pans, changes the transfer function, adds two iso-surfaces
-# (camera-out prints them as --iso, so the headless render gets them too), takes a screenshot
-# (the renderer's image), a window shot (panel included) and prints the camera; then
-# renders that camera headless and compares.
+# a script that orbits, zooms, pans, changes the transfer function, adds two iso-surfaces,
+# takes a screenshot (the renderer's image), a window shot (panel included) and prints the
+# view (camera-out); then renders the printed line alone headless (the mesh and -o besides:
+# it carries --tf, --iso and --background itself) and compares.
+# A second session sets renderer parameters and the opacity scale: the line must carry
+# them (`set cull off` prints --cull off) and render the same picture.
 # Inputs: PTVR, SOURCE_DIR, OUT_DIR, MESH.
 #
 # Tolerance: see ptvr_expect_render_matches in render_checks.cmake.
@@ -41,7 +43,36 @@ foreach(f "${shot}" "${window}")
   endif()
 endforeach()
 
-# camera-out's line: the camera (and --size) as CLI options.
+# camera-out's line: the view as `ptvr render` options.
 ptvr_camera_args("${out}" camera_args)
+foreach(expected "--tf viridis" "--background 0.1,0.1,0.15" "--iso 0.35:orange:0.6,0.7")
+  if(NOT out MATCHES "${expected}")
+    message(FATAL_ERROR "camera-out did not print ${expected}")
+  endif()
+endforeach()
 ptvr_expect_render_matches("${shot}" "${OUT_DIR}/view_diff.png" "the same view"
-  "${MESH}" --tf viridis --background 0.1,0.1,0.15 ${camera_args} -o "${rendered}")
+  "${MESH}" ${camera_args} -o "${rendered}")
+
+# Renderer parameters from `set` (the panel's combos take the same path): each one the
+# renderer declares reaches it and the printed line.
+set(params_shot "${OUT_DIR}/view_params_screenshot.png")
+file(REMOVE "${params_shot}")
+file(WRITE "${script}" "# written by tests/viewer/view_vs_render.cmake
+set cull off
+set integrate table
+set opacity 2.5
+orbit 20 -10
+wait-frames 1
+screenshot ${params_shot}
+camera-out
+quit
+")
+ptvr_run_view("renderer parameters" 120 "${MESH}" --size 240,200 --script "${script}")
+foreach(expected "--cull off" "--integrate table" "--unit-distance ")
+  if(NOT out MATCHES "${expected}")
+    message(FATAL_ERROR "camera-out did not print ${expected}")
+  endif()
+endforeach()
+ptvr_camera_args("${out}" camera_args)
+ptvr_expect_render_matches("${params_shot}" "${OUT_DIR}/view_params_diff.png" "set cull, integrate, opacity"
+  "${MESH}" ${camera_args} -o "${OUT_DIR}/view_params_render.png")
