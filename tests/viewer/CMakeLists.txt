@@ -1,7 +1,9 @@
-# The viewer: GL-free camera moves, scripts and scheduling (cpu), and a scripted window
+# The viewer: GL-free view state, camera moves, scripts and scheduling (cpu), and a scripted window
 # session under Xvfb compared with the headless render of the same view (gl).
 ptvr_add_test(viewer_control_test LABELS cpu
-  SOURCES CameraControlTest.cpp ScriptTest.cpp FrameSchedulerTest.cpp StepLoaderTest.cpp ViewStateTest.cpp
+  SOURCES CameraControlTest.cpp ScriptTest.cpp ScriptRunnerTest.cpp FrameSchedulerTest.cpp StepLoaderTest.cpp
+    SeriesPlaybackTest.cpp
+    ViewStateTest.cpp
   LIBS ptvr_viewer_control ptvr_io)
 if(NOT TARGET ptvr_viewer)
   return()
