@@ -83,9 +83,11 @@ std::string lightText(const Light& l) {
       l.shininess == none.shininess)
     return "none";
   std::string s = l.headlight ? std::string("headlight") : vec3Text(l.position);
-  if (material)
-    s += ":" + shortest(l.ambient) + "," + shortest(l.diffuse) + "," + shortest(l.specular) + "," +
-         shortest(l.shininess);
+  if (material) {
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on ":" + string.
+    s += ':';
+    s += shortest(l.ambient) + "," + shortest(l.diffuse) + "," + shortest(l.specular) + "," + shortest(l.shininess);
+  }
   return s;
 }
 

@@ -10,6 +10,10 @@
 // scalars replacing those of the viewer's one TetMesh (PointArray::revision bumped, so
 // renderers upload only the scalars); a step with another topology gets a new mesh, as
 // in play/Player.
+//
+// The parts, one per file: ViewState (what is shown, and the one set() the panel and
+// scripts share), SeriesPlayback, Panel, ScriptRunner; Viewer.cpp keeps the window, the
+// event loop, rendering and input.
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -35,7 +39,7 @@ struct ViewerConfig {
   glm::vec3 background{0, 0, 0};
   double interactiveScale = 0.5;  // image scale while the camera moves (1 = off)
   std::string scriptPath;         // --script: a scripted session (Script.h)
-  bool cameraOut = false;         // print the camera as CLI options at exit
+  bool cameraOut = false;         // print the view as `ptvr render` options at exit
   std::string screenshotPrefix = "ptvr-view";  // key `s` writes <prefix>-<n>.png
   bool stats = false;             // print every frame's stats on stderr
   // A time series to play (must outlive the viewer; null: one mesh, start.mesh). The
