@@ -10,7 +10,9 @@
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "core/Error.h"
+#include "core/JoinNames.h"
 #include "io/Series.h"
+#include "viewer/Script.h"
 #include "viewer/Viewer.h"
 
 namespace ptvr::cli {
@@ -84,13 +86,15 @@ Run addViewCommand(CLI::App& app) {
                       kSeriesForms);
   const char* vg = "Viewer";
   cmd->add_option("--script", o->script,
-                  "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, "
-                  "set tf|sorter|renderer|interp|integrate|opacity|moving|iso|light|volume|loop VALUE, "
-                  "step K, play N (a series), wait-frames N, "
-                  "screenshot PATH, window-shot PATH, camera-out, quit")
+                  "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, set " +
+                      joinNames(viewer::scriptSetKeys(RendererRegistry::instance().entries()), "|") +
+                      " VALUE, step K, play N (a series), wait-frames N, "
+                      "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);
   cmd->add_flag("--camera-out", o->cameraOut,
-                "At exit, print the current camera (and --size) as CLI options on stdout")
+                "At exit, print the view as `ptvr render` options on stdout: the camera, --size and "
+                "every option that differs from its default (renderer parameters, transfer function, "
+                "iso-surfaces, light, background), so that the line renders the same picture")
       ->group(vg);
   cmd->add_option("--interactive-scale", o->interactiveScale,
                   "Image scale while the camera moves, refined to full size when it stops (1 = off)")
@@ -133,6 +137,9 @@ Run addViewCommand(CLI::App& app) {
     defaults.camera = scene::CameraOptions{};
     config.defaultCamera = scene::makeScene(shown, defaults).camera;
     config.tfName = view->tf.tf;
+    // --array names the array the view shows, except a series' --array GLOB, whose matches
+    // are the steps.
+    config.arrayGiven = !view->mesh.array.empty() && view->mesh.array.find_first_of("*?[") == std::string::npos;
     config.renderer = view->renderer;
     config.rendererOptions = scene::makeRendererOptions(*view);
     config.background = glm::vec3(scene::parseBackground(view->background));
