@@ -1,10 +1,9 @@
 #include "bench/Modes.h"
 
-#include <fnmatch.h>
-
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/Glob.h"
 #include "sort/Sorter.h"
 
 namespace ptvr::bench {
@@ -78,7 +77,7 @@ bool matchesPattern(const std::string& name, const std::string& pattern) {
   const auto items = splitCommas(pattern);
   if (items.empty()) return true;
   for (const auto& p : items)
-    if (fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
+    if (globMatch(p, name)) return true;
   return false;
 }
 

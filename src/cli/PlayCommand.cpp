@@ -123,8 +123,9 @@ Run addPlayCommand(CLI::App& app) {
   if (auto* mesh = cmd->get_option_no_throw("mesh"))
     mesh->description(std::string("The series: ") + kSeriesForms);
   if (auto* array = cmd->get_option_no_throw("--array"))
-    array->description("Point array to map (default: the first); a glob (temp_*, t?, [ab]*) picks one "
-                       "array per step from one file, in natural order (temp_2 before temp_10)");
+    array->description("Point array to map (default: the first); a glob (temp_*, t?, [ab]*, "
+                       "[[:digit:]]*; \\* for a literal *; as bench --modes) picks one array per step "
+                       "from one file, in natural order (temp_2 before temp_10)");
   if (auto* ts = cmd->get_option_no_throw("--time-step"))
     ts->description("Not for play (refused unless 0): play chooses steps with --range and --every");
   if (auto* stats = cmd->get_option_no_throw("--stats"))

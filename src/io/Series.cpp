@@ -13,6 +13,7 @@
 
 #include "core/Clock.h"
 #include "core/Error.h"
+#include "core/Glob.h"
 #include "core/Hash.h"
 #include "core/JoinNames.h"
 
@@ -29,8 +30,6 @@ TetMesh lockedRead(const std::string& path, const ReadOptions& options) {
   std::lock_guard lock(mutex);
   return readMesh(path, options);
 }
-
-bool hasGlobChars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
 // --- .pvd: a tiny XML scanner that tracks lines -----------------------------------------
 
@@ -419,61 +418,6 @@ std::vector<SeriesStep> parsePvd(const std::string& text, const std::string& sou
   if (!sawCollection) throw Error("pvd: " + source + ": no <Collection> element");
   if (steps.empty()) throw Error("pvd: " + source + ": the collection lists no <DataSet>");
   return steps;
-}
-
-bool globMatch(const std::string& pattern, const std::string& name) {
-  // Iterative matching with one backtrack point for the last '*'.
-  std::size_t p = 0, n = 0, starP = std::string::npos, starN = 0;
-  auto matchSet = [&](std::size_t& pp, char c) -> std::optional<bool> {
-    std::size_t i = pp + 1;
-    bool negate = false;
-    if (i < pattern.size() && (pattern[i] == '!' || pattern[i] == '^')) negate = true, ++i;
-    bool hit = false, first = true;
-    for (; i < pattern.size() && (first || pattern[i] != ']'); ++i, first = false) {
-      if (i + 2 < pattern.size() && pattern[i + 1] == '-' && pattern[i + 2] != ']') {
-        if (pattern[i] <= c && c <= pattern[i + 2]) hit = true;
-        i += 2;
-      } else if (pattern[i] == c) {
-        hit = true;
-      }
-    }
-    if (i >= pattern.size()) return std::nullopt;  // no closing ']': a literal '['
-    pp = i + 1;
-    return hit != negate;
-  };
-  while (n < name.size()) {
-    if (p < pattern.size() && pattern[p] == '*') {
-      starP = p++;
-      starN = n;
-      continue;
-    }
-    if (p < pattern.size()) {
-      if (pattern[p] == '?') {
-        ++p, ++n;
-        continue;
-      }
-      if (pattern[p] == '[') {
-        std::size_t pp = p;
-        const auto m = matchSet(pp, name[n]);
-        if (m && *m) {
-          p = pp, ++n;
-          continue;
-        }
-        if (!m && name[n] == '[') {
-          ++p, ++n;
-          continue;
-        }
-      } else if (pattern[p] == name[n]) {
-        ++p, ++n;
-        continue;
-      }
-    }
-    if (starP == std::string::npos) return false;
-    p = starP + 1;
-    n = ++starN;
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
 }
 
 bool naturalLess(const std::string& a, const std::string& b) {

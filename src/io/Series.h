@@ -8,7 +8,8 @@
 //     from the smallest to the largest found, by their greatest common step; a hole in
 //     that sequence is a missing step (loadStep reports it);
 //   - one file with one point array per step: SeriesOptions::array is a glob over array
-//     names ("temp_*", with * ? [...]), the matches sorted naturally (temp_2 < temp_10);
+//     names ("temp_*"; the dialect of core/Glob.h), the matches sorted naturally
+//     (temp_2 < temp_10);
 //   - any other mesh file: a series of one step.
 //
 // Same topology is the common case: loadStep(k) then returns only the scalars. For .vtu
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Glob.h"  // globMatch: the --array glob
 #include "core/TetMesh.h"
 #include "io/MeshReader.h"
 
@@ -123,8 +125,6 @@ private:
 // Parses .pvd text; `source` names the file in messages ("pvd: run.pvd: line 7: ...").
 // Paths are returned as written (relative ones are resolved by Series::open).
 std::vector<SeriesStep> parsePvd(const std::string& text, const std::string& source);
-// "temp_*" against names: * any run, ? one character, [abc] [a-z] [!a] one of a set.
-bool globMatch(const std::string& pattern, const std::string& name);
 // Natural order: runs of digits compare as numbers ("t2" < "t10").
 bool naturalLess(const std::string& a, const std::string& b);
 // A printf pattern with exactly one integer conversion (%d %i %u, optional flags 0 and

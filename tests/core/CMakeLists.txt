@@ -7,3 +7,5 @@ ptvr_add_test(ptvr_core_iso_surface_test LABELS cpu SOURCES IsoSurfaceTest.cpp L
 ptvr_add_test(ptvr_core_vertex_gradients_test LABELS cpu SOURCES VertexGradientsTest.cpp
   LIBS ptvr_core)
 ptvr_add_test(ptvr_core_hash_test LABELS cpu SOURCES HashTest.cpp LIBS ptvr_core)
+# The glob dialect of --array and --modes, checked against fnmatch().
+ptvr_add_test(ptvr_core_glob_test LABELS cpu SOURCES GlobTest.cpp LIBS ptvr_core)

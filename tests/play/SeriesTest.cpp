@@ -83,16 +83,8 @@ TEST(PvdParse, ErrorsNameTheFileAndLine) {
             "pvd: bad.pvd: line 3: timestep 1 comes after 2; list the steps in increasing time");
 }
 
-TEST(SeriesHelpers, GlobAndNaturalOrder) {
-  EXPECT_TRUE(globMatch("temp_*", "temp_10"));
-  EXPECT_TRUE(globMatch("temp_*", "temp_"));
-  EXPECT_FALSE(globMatch("temp_*", "tem"));
-  EXPECT_TRUE(globMatch("t?_[0-9]*", "tx_7abc"));
-  EXPECT_FALSE(globMatch("t?_[0-9]*", "tx_abc"));
-  EXPECT_TRUE(globMatch("[!a]*", "b"));
-  EXPECT_FALSE(globMatch("[!a]*", "a"));
-  EXPECT_TRUE(globMatch("*a*b", "xxaxxb"));
-  EXPECT_FALSE(globMatch("*a*b", "xxaxxbx"));
+// The glob itself is tested in tests/core/GlobTest.cpp.
+TEST(SeriesHelpers, NaturalOrder) {
   std::vector<std::string> names{"t10", "t2", "t1", "t02", "s9"};
   std::sort(names.begin(), names.end(), naturalLess);
   EXPECT_EQ(names, (std::vector<std::string>{"s9", "t1", "t02", "t2", "t10"}));
