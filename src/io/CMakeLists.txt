@@ -5,8 +5,8 @@ target_link_libraries(ptvr_io
   PRIVATE ptvr_warnings
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOLegacy
     VTK::IOGeometry VTK::IOParallel VTK::IOExodus VTK::exodusII VTK::FiltersGeneral)
-target_sources(ptvr_io PRIVATE Series.cpp)
-# Series decodes a .vtu step's scalar block itself (zlib) when its topology is stored as
-# the base step's.
+target_sources(ptvr_io PRIVATE Series.cpp PvdScanner.cpp VtuScalarBlock.cpp FilePattern.cpp)
+# VtuScalarBlock decodes a .vtu step's scalar block itself (zlib) when its topology is
+# stored as the base step's.
 find_package(ZLIB REQUIRED)
 target_link_libraries(ptvr_io PRIVATE ZLIB::ZLIB)

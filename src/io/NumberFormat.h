@@ -1,5 +1,6 @@
 #pragma once
-// Small text helpers shared by the readers and describeMesh (not part of the API).
+// Small text helpers shared by the readers, the series and describeMesh (not part of the
+// API).
 #include <cstddef>
 #include <cstdio>
 #include <string>
@@ -41,6 +42,13 @@ inline std::string printable(std::string_view text, std::size_t max = 40) {
   }
   if (text.size() > max) out += "...";
   return out;
+}
+
+// A time value in messages, as printf's %g writes it (0.5, 10, 1e+06).
+inline std::string formatTime(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
 }
 
 }  // namespace ptvr::io

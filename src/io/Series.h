@@ -15,7 +15,7 @@
 // Same topology is the common case: loadStep(k) then returns only the scalars. For .vtu
 // steps whose Points and Cells blocks are stored byte for byte as in the base's file (the
 // same writer wrote the same mesh), only the scalar block is decoded (zlib or raw,
-// appended, little-endian); anything else goes through readMesh. A step's
+// appended, little-endian: io/VtuScalarBlock.h); anything else goes through readMesh. A step's
 // topology equals the base's when the vertex and cell counts, the origin, and every
 // position and cell are identical (TopologyKey says so cheaply: counts and 64-bit
 // hashes; equality is confirmed against the base bytes). The base is the first step
@@ -25,13 +25,15 @@
 // not thread-safe, so every read goes through one process-wide mutex.
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/Glob.h"  // globMatch: the --array glob
 #include "core/TetMesh.h"
+#include "io/FilePattern.h"  // NumberPattern, parseNumberPattern, naturalLess
 #include "io/MeshReader.h"
+#include "io/PvdScanner.h"  // parsePvd
+#include "io/SeriesStep.h"
 
 namespace ptvr {
 
@@ -39,14 +41,6 @@ struct SeriesOptions {
   ReadOptions read;   // format, qFile (arrays, firstArrayOnly and timeStep are set per step)
   std::string array;  // the point array to map ("" = the first); a glob selects one
                       // array per step from a single file
-};
-
-// One entry of the series.
-struct SeriesStep {
-  double time = 0;
-  std::string path;   // the file that holds the step
-  std::string array;  // the array name in that file
-  int line = 0;       // .pvd: the line of its DataSet element (0 otherwise)
 };
 
 // What identifies a topology cheaply: counts and hashes of the positions (with the
@@ -120,22 +114,5 @@ private:
   bool tryScalarsOnly(std::size_t k, StepData& d) const;
   std::vector<std::string> notes_;
 };
-
-// --- helpers, public for the tests --------------------------------------------------
-// Parses .pvd text; `source` names the file in messages ("pvd: run.pvd: line 7: ...").
-// Paths are returned as written (relative ones are resolved by Series::open).
-std::vector<SeriesStep> parsePvd(const std::string& text, const std::string& source);
-// Natural order: runs of digits compare as numbers ("t2" < "t10").
-bool naturalLess(const std::string& a, const std::string& b);
-// A printf pattern with exactly one integer conversion (%d %i %u, optional flags 0 and
-// width, %% for a literal %): the text around it; nullopt when `text` is no pattern.
-// Throws Error for a malformed one (two conversions, %s, ...).
-struct NumberPattern {
-  std::string prefix, suffix;
-  int width = 0;
-  bool zeroPad = false;
-  std::string format(long long index) const;
-};
-std::optional<NumberPattern> parseNumberPattern(const std::string& text);
 
 }  // namespace ptvr

@@ -3,5 +3,9 @@ ptvr_add_test(ptvr_io_test LABELS cpu
   SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp TempFileGuardTest.cpp
     FirstArrayTest.cpp FirstArrayExodusTest.cpp
   LIBS ptvr_io VTK::exodusII)
+# The parts of a time series (io/Series.h is tested in tests/play): the .pvd scanner, file
+# patterns, and the .vtu scalar fast path.
+ptvr_add_test(ptvr_io_series_parts_test LABELS cpu
+  SOURCES PvdScannerTest.cpp FilePatternTest.cpp VtuScalarBlockTest.cpp LIBS ptvr_io)
 # gl/BufferLimits.h is GL-free (the check, not the query), so its test needs no context.
 ptvr_add_test(ptvr_buffer_limits_test LABELS cpu SOURCES BufferLimitsTest.cpp LIBS ptvr_core)

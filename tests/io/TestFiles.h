@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/Scratch.h"
+#include "core/Error.h"
 #include "core/TetMesh.h"
 #include "io/MeshReader.h"
 
@@ -46,6 +48,16 @@ inline void expectOnlyArray(const TetMesh& m, const std::string& name,
   ASSERT_EQ(m.arrays.size(), 1u) << m.sourcePath;
   EXPECT_EQ(m.arrays[0].name, name) << m.sourcePath;
   EXPECT_EQ(m.arrays[0].values, values) << m.sourcePath;
+}
+
+// The message of the ptvr::Error that f throws, or "(no error)".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace ptvr::test

@@ -1,5 +1,6 @@
-// io/Series: .pvd parsing (and its errors), numbered and array-glob series, topology
-// detection, missing and corrupt steps.
+// io/Series: .pvd, numbered and array-glob series, topology detection, missing and
+// corrupt steps. Its parts have their own tests: tests/io/PvdScannerTest.cpp,
+// FilePatternTest.cpp, VtuScalarBlockTest.cpp, and tests/core/GlobTest.cpp.
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -31,74 +32,6 @@ std::string errorOf(const std::function<void()>& f) {
     return e.what();
   }
   return "(no error)";
-}
-
-TEST(PvdParse, ReadsTimesAndFilesInOrder) {
-  const auto steps = parsePvd(R"(<?xml version="1.0"?>
-<!-- written by hand,
-     over two lines -->
-<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">
-  <Collection>
-    <DataSet timestep="0" group="" part="0" file="a_0.vtu"/>
-    <DataSet
-       timestep='0.5' file="dir/a&amp;b.vtu" />
-    <DataSet timestep="1e1" file="c.vtu"></DataSet>
-  </Collection>
-</VTKFile>
-)", "x.pvd");
-  ASSERT_EQ(steps.size(), 3u);
-  EXPECT_EQ(steps[0].path, "a_0.vtu");
-  EXPECT_EQ(steps[0].line, 6);
-  EXPECT_DOUBLE_EQ(steps[1].time, 0.5);
-  EXPECT_EQ(steps[1].path, "dir/a&b.vtu");
-  EXPECT_EQ(steps[1].line, 7);
-  EXPECT_DOUBLE_EQ(steps[2].time, 10.0);
-}
-
-TEST(PvdParse, ErrorsNameTheFileAndLine) {
-  const std::string head = "<VTKFile type=\"Collection\">\n<Collection>\n";
-  auto parse = [](const std::string& text) { return errorOf([&] { parsePvd(text, "bad.pvd"); }); };
-  EXPECT_EQ(parse(head + "<DataSet timestep=\"0\"/>\n</Collection></VTKFile>"),
-            "pvd: bad.pvd: line 3: <DataSet> has no 'file' attribute");
-  EXPECT_EQ(parse(head + "<DataSet timestep=\"x1\" file=\"a.vtu\"/>\n</Collection></VTKFile>"),
-            "pvd: bad.pvd: line 3: timestep 'x1' is not a finite number");
-  EXPECT_EQ(parse(head + "<DataSet timestep=\"1\" file=\"a.vtu\"/>\n\n<DataSet timestep=\"1\" file=\"b.vtu\"/>"
-                         "</Collection></VTKFile>"),
-            "pvd: bad.pvd: line 5: timestep 1 appears twice (also line 3); multi-part collections are "
-            "not supported");
-  EXPECT_EQ(parse(head + "<DataSet timestep=\"1\" file=\"a.vtu\"/>\n"),
-            "pvd: bad.pvd: line 2: <Collection> is never closed");
-  EXPECT_EQ(parse(head + "<DataSet file=\"a.vtu\n"), "pvd: bad.pvd: line 3: the value of attribute 'file' of "
-                                                      "<DataSet> is not terminated");
-  EXPECT_EQ(parse(head + "</VTKFile>"), "pvd: bad.pvd: line 3: </VTKFile> closes <Collection> of line 2");
-  EXPECT_EQ(parse("<VTKFile type=\"UnstructuredGrid\">\n</VTKFile>"),
-            "pvd: bad.pvd: line 1: <VTKFile> has type 'UnstructuredGrid', expected 'Collection' (is this a "
-            ".pvd file?)");
-  EXPECT_EQ(parse(head + "</Collection></VTKFile>"), "pvd: bad.pvd: the collection lists no <DataSet>");
-  EXPECT_EQ(parse(head + "<!-- never closed\n"), "pvd: bad.pvd: line 3: an unterminated comment <!--");
-  EXPECT_EQ(parse(head + "<DataSet file=a.vtu/>"),
-            "pvd: bad.pvd: line 3: the value of attribute 'file' of <DataSet> is not quoted");
-  EXPECT_EQ(parse(""), "pvd: bad.pvd: no <VTKFile type=\"Collection\"> element");
-  EXPECT_EQ(parse(head + "<DataSet timestep=\"2\" file=\"a.vtu\"/><DataSet timestep=\"1\" file=\"b.vtu\"/>"),
-            "pvd: bad.pvd: line 3: timestep 1 comes after 2; list the steps in increasing time");
-}
-
-// The glob itself is tested in tests/core/GlobTest.cpp.
-TEST(SeriesHelpers, NaturalOrder) {
-  std::vector<std::string> names{"t10", "t2", "t1", "t02", "s9"};
-  std::sort(names.begin(), names.end(), naturalLess);
-  EXPECT_EQ(names, (std::vector<std::string>{"s9", "t1", "t02", "t2", "t10"}));
-}
-
-TEST(SeriesHelpers, NumberPatterns) {
-  const auto p = parseNumberPattern("out/run_%04d.vtu");
-  ASSERT_TRUE(p);
-  EXPECT_EQ(p->format(7), "out/run_0007.vtu");
-  EXPECT_EQ(parseNumberPattern("a%%_%d.png")->format(12), "a%_12.png");
-  EXPECT_FALSE(parseNumberPattern("plain.vtu"));
-  EXPECT_NE(errorOf([] { parseNumberPattern("a%d_%d"); }).find("more than one integer conversion"),
-            std::string::npos);
-  EXPECT_NE(errorOf([] { parseNumberPattern("a%s"); }).find("'%s' is none of them"), std::string::npos);
 }
 
 TEST(Series, PvdSameTopologyGivesScalarsOnly) {
