@@ -7,10 +7,11 @@
 #include <unordered_map>
 
 #include "core/Error.h"
+#include "io/AvsUcdBinaryReader.h"
 #include "io/InputChecks.h"
 #include "io/LineScanner.h"
+#include "io/MeshAssembly.h"
 #include "io/NumberFormat.h"
-#include "io/VtkMeshReader.h"
 
 namespace ptvr::io {
 namespace {
@@ -28,6 +29,14 @@ constexpr UcdType kUcdTypes[] = {
 constexpr int kVtkPyramid = 14;
 
 }  // namespace
+
+TetMesh readAvsUcd(const std::string& path, const ReadOptions& options) {
+  noTimeSteps(path, options);
+  char first = 0;
+  std::ifstream(path, std::ios::binary).get(first);
+  if (first == 7) return readAvsUcdBinary(path, options);  // 7: the magic byte of binary UCD
+  return readAvsUcdAscii(path, options);
+}
 
 TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options) {
   std::ifstream in(path, std::ios::binary);

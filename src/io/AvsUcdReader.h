@@ -13,7 +13,11 @@
 
 namespace ptvr::io {
 
-// Reads the file; the caller (readWithVtk) runs finishMesh().
+// The "inp" row of io/MeshFormats.cpp: binary UCD (first byte 7) through VTK
+// (io/AvsUcdBinaryReader.h), ASCII through readAvsUcdAscii(). The caller (readMesh) runs
+// finishMesh().
+TetMesh readAvsUcd(const std::string& path, const ReadOptions& options);
+// Reads an ASCII file.
 TetMesh readAvsUcdAscii(const std::string& path, const ReadOptions& options);
 // Parses ASCII UCD text (`path` names it in messages), without finishMesh(): for
 // readAvsUcdAscii() and the fuzz target. Counts are checked against the text's size

@@ -1,5 +1,10 @@
 # Mesh files -> TetMesh. VTK stays private: no public header includes it.
-add_library(ptvr_io STATIC MeshReader.cpp InputChecks.cpp OffReader.cpp AvsUcdReader.cpp VtkMeshReader.cpp VtkCapture.cpp Plot3dLayout.cpp MeshWriter.cpp MeshInfo.cpp)
+add_library(ptvr_io STATIC MeshReader.cpp MeshInfo.cpp MeshWriter.cpp InputChecks.cpp VtkCapture.cpp)
+# The formats: the table (MeshFormats.cpp, one row each) and one reader per format.
+# CellSplit and MeshAssembly turn what the VTK-based readers read into a TetMesh.
+target_sources(ptvr_io PRIVATE MeshFormats.cpp CellSplit.cpp MeshAssembly.cpp
+  VtuReader.cpp LegacyVtkReader.cpp AvsUcdReader.cpp AvsUcdBinaryReader.cpp
+  Plot3dReader.cpp Plot3dLayout.cpp ExodusReader.cpp OffReader.cpp)
 target_link_libraries(ptvr_io
   PUBLIC ptvr_core
   PRIVATE ptvr_warnings

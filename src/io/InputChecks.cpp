@@ -348,6 +348,12 @@ void finishMesh(TetMesh& mesh, const ReadOptions& options, const std::string& fu
   mesh.validate();
 }
 
+void noTimeSteps(const std::string& path, const ReadOptions& options) {
+  if (options.timeStep != 0)
+    throw Error("readMesh: " + path + ": --time-step " + std::to_string(options.timeStep) +
+                ": this file has no time steps");
+}
+
 std::string sniffFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[32] = {};

@@ -48,6 +48,10 @@ void setWorldPositionsKeepingNonFinite(TetMesh& mesh, std::vector<glm::dvec3> wo
 // ("readMesh").
 void finishMesh(TetMesh& mesh, const ReadOptions& options, const std::string& function = "readMesh");
 
+// Before reading a format without time steps: --time-step other than 0 is an Error
+// naming the file.
+void noTimeSteps(const std::string& path, const ReadOptions& options);
+
 // The first bytes of a file (`head`, 32 are enough) identify a well-known format (PNG,
 // JPEG, gzip, zip, PDF, HDF5, netCDF, OpenEXR, TIFF, VTK XML, VTK legacy): its name,
 // e.g. "a PNG image", else "".

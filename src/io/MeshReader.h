@@ -3,18 +3,9 @@
 // extension (or ReadOptions::format) from a closed list; an unknown extension or format
 // name is an Error that lists the supported ones.
 //
-// Formats (names as accepted by ReadOptions::format):
-//   vtu     VTK XML unstructured grid (.vtu)
-//   vtk     VTK legacy data set (.vtk): unstructured or structured grids
-//   inp     AVS UCD (.inp): ASCII through our own parser (VTK 9.1's vtkAVSucdReader
-//           misreads SPX's node-data label and can crash, see AvsUcdReader.h),
-//           binary through vtkAVSucdReader
-//   plot3d  PLOT3D grid (.xyz .x .p3d, or any name when qFile is set); whole-file
-//           binary, single or multi block; byte order, Fortran record markers,
-//           precision and iblank are detected from the header and the file size.
-//   exodus  Exodus II (.ex2 .exo .e .exii .g)
-//   off     the tetrahedral ".off" of the projected-tetrahedra literature (.off):
-//           "nverts ntets", nverts lines "x y z s", ntets lines "i j k l" (0-based)
+// Formats: one row each in io/MeshFormats.cpp (name as ReadOptions::format takes it,
+// extensions, content sniff, header check, reader); supportedFormats() lists them, and
+// each reader's header (io/VtuReader.h, io/OffReader.h, ...) says what it reads.
 //
 // What a TetMesh from readMesh() holds:
 // - tetrahedra only. Hexahedra, voxels, wedges and pyramids are split into tetrahedra
@@ -28,13 +19,10 @@
 // - point arrays as float. A vector array `V` becomes its magnitude `V` plus the
 //   components `V_X`, `V_Y`, `V_Z`; other multi-component arrays become `name_0`,
 //   `name_1`, ... Cell arrays are not read.
-// - PLOT3D with a q file: Density, StagnationEnergy, Momentum (magnitude), Momentum_X,
-//   Momentum_Y, Momentum_Z, Pressure (VTK function 110, gamma 1.4; meaningless where the
-//   file's energy is zero, as in Combustion). Only a point with
-//   iblank 0 is blanked (cells using it are dropped); other values, such as the -1
-//   fringe flag in Oxygen Post, keep the point.
-// - Exodus II: every node variable of the chosen time step (or the asked ones); TetMesh::times lists the
-//   time values of all steps.
+// - PLOT3D with a q file: Density, StagnationEnergy, Momentum (and its components),
+//   Pressure; iblank 0 blanks a point (io/Plot3dReader.h).
+// - Exodus II: every node variable of the chosen time step (or the asked ones);
+//   TetMesh::times lists the time values of all steps.
 // - readerNotes: what the file held and what was done to it ("cells in file: ...",
 //   "37,479 hexahedra split into 187,395 tetrahedra", VTK warnings).
 //
@@ -53,7 +41,7 @@
 namespace ptvr {
 
 struct ReadOptions {
-  std::string format;      // "" = by extension; else vtu|vtk|inp|plot3d|exodus|off
+  std::string format;      // "" = by extension; else a format name (supportedFormats())
   std::string qFile;       // PLOT3D solution file (--q); when set, the mesh is PLOT3D
   std::vector<std::string> arrays;  // point arrays to load; empty = all (or see below)
   // With `arrays` empty: load only the array that --array defaults to, the mesh's
@@ -84,8 +72,9 @@ TetMesh readMesh(const std::string& path, const ReadOptions& options = {});
 // "vtu (.vtu)".
 std::vector<std::string> supportedFormats();
 
-// The format readMesh() would use for `path` with `options` (one of the names above);
-// throws Error listing the supported formats when it cannot tell.
+// The format readMesh() would use for `path` with `options` (a row of io/MeshFormats.cpp:
+// --format, else --q's PLOT3D, else the extension); throws Error listing the supported
+// formats when it cannot tell.
 std::string detectFormat(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace ptvr

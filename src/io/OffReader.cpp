@@ -89,6 +89,10 @@ TetMesh parseOffText(std::string text, const std::string& path, const ReadOption
 }  // namespace io
 
 TetMesh readOff(const std::string& path, const ReadOptions& options) {
+  io::noTimeSteps(path, options);
+  for (const auto& a : options.arrays)
+    if (a != "scalar")
+      throw Error("readMesh: " + path + ": no point array '" + a + "'; the file has: scalar");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("readOff: " + path + ": cannot open the file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

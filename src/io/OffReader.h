@@ -13,7 +13,8 @@
 
 namespace ptvr {
 
-// Reads and checks the file like readMesh() (io/InputChecks.h; options.sanitize).
+// Reads and checks the file like readMesh() (io/InputChecks.h; options.sanitize): the
+// "off" row of io/MeshFormats.cpp. The file has no time steps and one array, "scalar".
 TetMesh readOff(const std::string& path, const ReadOptions& options = {});
 
 namespace io {

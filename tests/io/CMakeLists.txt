@@ -1,7 +1,7 @@
 # Mesh readers and writer: the shared real meshes, hand-made bad files, round trips.
 ptvr_add_test(ptvr_io_test LABELS cpu
   SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp TempFileGuardTest.cpp
-    FirstArrayTest.cpp FirstArrayExodusTest.cpp
+    FirstArrayTest.cpp FirstArrayExodusTest.cpp MeshFormatsTest.cpp MeshAssemblyTest.cpp
   LIBS ptvr_io VTK::exodusII)
 # The parts of a time series (io/Series.h is tested in tests/play): the .pvd scanner, file
 # patterns, and the .vtu scalar fast path.

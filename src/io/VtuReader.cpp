@@ -1,0 +1,90 @@
+#include "io/VtuReader.h"
+
+#include <cstdlib>
+#include <cstring>
+
+#include <vtkDataArraySelection.h>
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include "io/InputChecks.h"
+#include "io/MeshAssembly.h"
+#include "io/MeshFormats.h"
+#include "io/NumberFormat.h"
+#include "io/VtkCapture.h"
+
+namespace ptvr::io {
+
+TetMesh readVtu(const std::string& path, const ReadOptions& options) {
+  noTimeSteps(path, options);
+  VtkCapture capture;
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  capture.watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  capture.check("readVtu", path);
+  std::vector<std::string> available;
+  vtkDataArraySelection* sel = reader->GetPointDataArraySelection();
+  for (int i = 0; i < sel->GetNumberOfArrays(); ++i) available.push_back(sel->GetArrayName(i));
+  if (!options.arrays.empty()) {
+    sel->DisableAllArrays();
+    for (const auto& a : options.arrays) {
+      sel->EnableArray(a.c_str());
+      // A component name such as "V_X" needs the vector "V".
+      const auto us = a.rfind('_');
+      if (us != std::string::npos) sel->EnableArray(a.substr(0, us).c_str());
+    }
+  }
+  // firstArrayOnly: only the first name that is no bookkeeping; the reader then never
+  // decodes the others. Should it yield nothing numeric (a string array), read them all
+  // and let convertArrays take the first that does, as a full read would.
+  std::string first;
+  if (firstArrayOnly(options))
+    for (const auto& name : available)
+      if (!bookkeepingArray(name)) {
+        first = name;
+        break;
+      }
+  if (!first.empty()) {
+    sel->DisableAllArrays();
+    sel->EnableArray(first.c_str());
+  }
+  reader->GetCellDataArraySelection()->DisableAllArrays();
+  reader->Update();
+  capture.check("readVtu", path);
+  auto pieces = leaves(reader->GetOutput(), path, options, capture);
+  std::string how;
+  if (!first.empty() && pieces[0].arrays.empty() && available.size() > 1) {
+    sel->EnableAllArrays();
+    reader->Update();
+    capture.check("readVtu", path);
+    pieces = leaves(reader->GetOutput(), path, options, capture);
+    how = " (the first, '" + first + "', is not numeric: every array was read)";
+  }
+  TetMesh mesh = assemble(pieces, path, "VTK XML unstructured grid (.vtu)", false);
+  checkRequestedArrays(mesh, options, available);
+  noteFirstArrayOnly(mesh, options, available, how);
+  addWarnings(capture, mesh);
+  return mesh;
+}
+
+void checkVtuHeader(const std::string& path, double size, const std::string& head) {
+  const bool compressed = head.find("compressor=") != std::string::npos;
+  const double room = compressed ? size * 1100.0 : size;
+  for (const char* attr : {"NumberOfPoints=\"", "NumberOfCells=\""}) {
+    for (std::size_t at = head.find(attr); at != std::string::npos; at = head.find(attr, at + 1)) {
+      const double n = std::atof(head.c_str() + at + std::strlen(attr));
+      const double values = attr[8] == 'P' ? 3 * n : n;
+      if (values > room) {
+        const std::size_t from = at + std::strlen(attr);
+        const std::string number = head.substr(from, head.find('"', from) - from);
+        refuseHeaderCount(path, size,
+                          std::string(attr, std::strlen(attr) - 2) + "=\"" + printable(number, 24) + "\"",
+                          values, room);
+      }
+    }
+  }
+}
+
+}  // namespace ptvr::io
