@@ -181,84 +181,107 @@ void checkOnly(TetMesh& mesh, const std::string& where) {
   }
 }
 
-void sanitize(TetMesh& mesh, const std::string& where) {
-  const std::size_t nv = mesh.vertexCount();
-  // 1. Vertices that cannot be drawn.
-  std::vector<char> bad(nv, 0);
+// What --sanitize did, counted for its readerNotes.
+struct Repairs {
   std::size_t badPosition = 0;
-  std::vector<std::size_t> badValue(mesh.arrays.size(), 0);
+  std::vector<std::size_t> badValue;  // per array
+  std::size_t merged = 0, keptApart = 0;
+  std::size_t droppedBad = 0, droppedRepeated = 0, droppedDuplicate = 0;
+  std::size_t removed = 0, unusedInFile = 0;
+};
+
+// 1. Vertices that cannot be drawn: a non-finite coordinate or value.
+std::vector<char> undrawableVertices(const TetMesh& mesh, Repairs& r) {
+  const std::size_t nv = mesh.vertexCount();
+  std::vector<char> bad(nv, 0);
+  r.badValue.assign(mesh.arrays.size(), 0);
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (!finite3(mesh.positions[v])) {
       bad[v] = 1;
-      ++badPosition;
+      ++r.badPosition;
     }
     for (std::size_t a = 0; a < mesh.arrays.size(); ++a)
       if (!std::isfinite(mesh.arrays[a].values[v])) {
         bad[v] = 1;
-        ++badValue[a];
+        ++r.badValue[a];
       }
   }
-  // 2. Merge coincident vertices with equal values.
+  return bad;
+}
+
+// 2. Coincident vertices with equal values merge into the first: each vertex's target.
+std::vector<std::uint32_t> mergeTargets(const TetMesh& mesh, const std::vector<char>& bad, Repairs& r) {
+  const std::size_t nv = mesh.vertexCount();
   const auto groups = coincidentVertexGroups(mesh, bad);
   std::vector<std::uint32_t> target(nv);
   std::iota(target.begin(), target.end(), 0u);
-  std::size_t merged = 0, keptApart = 0;
   for (std::uint32_t v = 0; v < nv; ++v) {
-    const std::uint32_t r = groups[v];
-    if (r == v) continue;
+    const std::uint32_t r0 = groups[v];
+    if (r0 == v) continue;
     bool same = true;
-    for (const auto& a : mesh.arrays) same = same && a.values[v] == a.values[r];
+    for (const auto& a : mesh.arrays) same = same && a.values[v] == a.values[r0];
     if (same) {
-      target[v] = r;
-      ++merged;
+      target[v] = r0;
+      ++r.merged;
     } else {
-      ++keptApart;
+      ++r.keptApart;
     }
   }
-  std::size_t droppedBad = 0, droppedRepeated = 0, droppedDuplicate = 0;
+  return target;
+}
+
+// 1. and 3.: the cells that use no undrawable vertex and, merged, repeat none.
+std::vector<Tet> drawableCells(const TetMesh& mesh, const std::vector<char>& bad,
+                               const std::vector<std::uint32_t>& target, Repairs& r) {
   std::vector<Tet> kept;
   kept.reserve(mesh.cellCount());
   for (Tet t : mesh.tets) {
     if (bad[t[0]] || bad[t[1]] || bad[t[2]] || bad[t[3]]) {
-      ++droppedBad;
+      ++r.droppedBad;
       continue;
     }
     for (auto& v : t) v = target[v];
     if (repeats(t)) {
-      ++droppedRepeated;
+      ++r.droppedRepeated;
       continue;
     }
     kept.push_back(t);
   }
-  // 4. Duplicate cells: the same vertex set, whatever the order.
-  {
-    const std::vector<std::pair<Tet, std::uint32_t>> sorted = cellsByVertexSet(kept);
-    std::vector<char> drop(kept.size(), 0);
-    for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].first == sorted[i - 1].first) {
-        drop[sorted[i].second] = 1;
-        ++droppedDuplicate;
-      }
-    if (droppedDuplicate > 0) {
-      std::size_t out = 0;
-      for (std::size_t c = 0; c < kept.size(); ++c)
-        if (!drop[c]) kept[out++] = kept[c];
-      kept.resize(out);
+  return kept;
+}
+
+// 4. Duplicate cells: the same vertex set, whatever the order; the first stays.
+void dropDuplicateCells(std::vector<Tet>& kept, Repairs& r) {
+  const std::vector<std::pair<Tet, std::uint32_t>> sorted = cellsByVertexSet(kept);
+  std::vector<char> drop(kept.size(), 0);
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i].first == sorted[i - 1].first) {
+      drop[sorted[i].second] = 1;
+      ++r.droppedDuplicate;
     }
+  if (r.droppedDuplicate > 0) {
+    std::size_t out = 0;
+    for (std::size_t c = 0; c < kept.size(); ++c)
+      if (!drop[c]) kept[out++] = kept[c];
+    kept.resize(out);
   }
-  // 5. Remove vertices no kept cell uses (the bad and merged ones among them).
+}
+
+// 5. The kept cells become the mesh's, without the vertices none of them uses (the
+// undrawable and merged ones among them).
+void keepOnly(TetMesh& mesh, std::vector<Tet> kept, Repairs& r) {
+  const std::size_t nv = mesh.vertexCount();
   std::vector<char> used(nv, 0);
   for (const auto& t : kept)
     for (auto v : t) used[v] = 1;
-  std::vector<std::uint32_t> remap(nv, 0);
-  std::uint32_t next = 0;
-  std::size_t unusedInFile = 0;
   {
     std::vector<char> usedInFile(nv, 0);
     for (const auto& t : mesh.tets)
       for (auto v : t) usedInFile[v] = 1;
-    unusedInFile = std::size_t(std::count(usedInFile.begin(), usedInFile.end(), 0));
+    r.unusedInFile = std::size_t(std::count(usedInFile.begin(), usedInFile.end(), 0));
   }
+  std::vector<std::uint32_t> remap(nv, 0);
+  std::uint32_t next = 0;
   for (std::uint32_t v = 0; v < nv; ++v) {
     remap[v] = next;
     if (used[v]) {
@@ -267,49 +290,63 @@ void sanitize(TetMesh& mesh, const std::string& where) {
       ++next;
     }
   }
-  const std::size_t removed = nv - next;
+  r.removed = nv - next;
   mesh.positions.resize(next);
   for (auto& a : mesh.arrays) a.values.resize(next);
   for (auto& t : kept)
     for (auto& v : t) v = remap[v];
   mesh.tets = std::move(kept);
   mesh.invalidate();
+}
 
+// The "sanitize: ..." notes; an Error when no cell is left.
+void noteRepairs(TetMesh& mesh, const Repairs& r, const std::string& where) {
   auto& notes = mesh.readerNotes;
-  if (badPosition > 0 || droppedBad > 0) {
+  if (r.badPosition > 0 || r.droppedBad > 0) {
     std::string why;
-    if (badPosition > 0) appendItem(why, plural(badPosition, "vertex", "vertices") + " with a non-finite coordinate");
-    for (std::size_t a = 0; a < badValue.size(); ++a)
-      if (badValue[a] > 0)
-        appendItem(why, plural(badValue[a], "vertex", "vertices") + " with a non-finite value in '" +
+    if (r.badPosition > 0)
+      appendItem(why, plural(r.badPosition, "vertex", "vertices") + " with a non-finite coordinate");
+    for (std::size_t a = 0; a < r.badValue.size(); ++a)
+      if (r.badValue[a] > 0)
+        appendItem(why, plural(r.badValue[a], "vertex", "vertices") + " with a non-finite value in '" +
                             mesh.arrays[a].name + "'");
-    notes.push_back("sanitize: dropped " + plural(droppedBad, "cell", "cells") + " using " + why);
+    notes.push_back("sanitize: dropped " + plural(r.droppedBad, "cell", "cells") + " using " + why);
   }
-  if (merged > 0 || keptApart > 0)
-    notes.push_back("sanitize: merged " + plural(merged, "coincident vertex", "coincident vertices") +
+  if (r.merged > 0 || r.keptApart > 0)
+    notes.push_back("sanitize: merged " + plural(r.merged, "coincident vertex", "coincident vertices") +
                     " into the first at its position" +
-                    (keptApart > 0 ? "; kept " + plural(keptApart, "coincident vertex", "coincident vertices") +
-                                         " apart (their values differ)"
-                                   : std::string()));
-  if (droppedRepeated > 0)
-    notes.push_back("sanitize: dropped " + plural(droppedRepeated, "cell that repeats", "cells that repeat") +
+                    (r.keptApart > 0 ? "; kept " + plural(r.keptApart, "coincident vertex", "coincident vertices") +
+                                           " apart (their values differ)"
+                                     : std::string()));
+  if (r.droppedRepeated > 0)
+    notes.push_back("sanitize: dropped " + plural(r.droppedRepeated, "cell that repeats", "cells that repeat") +
                     " a vertex");
-  if (droppedDuplicate > 0)
-    notes.push_back("sanitize: dropped " + plural(droppedDuplicate, "cell", "cells") +
+  if (r.droppedDuplicate > 0)
+    notes.push_back("sanitize: dropped " + plural(r.droppedDuplicate, "cell", "cells") +
                     " with the same vertices as an earlier cell");
-  if (removed > 0)
-    notes.push_back("sanitize: removed " + plural(removed, "vertex", "vertices") + " no cell uses (" +
-                    withCommas(unusedInFile) + " unused in the file)");
+  if (r.removed > 0)
+    notes.push_back("sanitize: removed " + plural(r.removed, "vertex", "vertices") + " no cell uses (" +
+                    withCommas(r.unusedInFile) + " unused in the file)");
   if (notes.empty() || notes.back().rfind("sanitize: ", 0) != 0)
     notes.push_back("sanitize: nothing to repair");
   if (mesh.tets.empty())
-    throw Error(where + ": no cells are left after --sanitize (" + withCommas(droppedBad) + " used non-finite "
-                "vertices, " + withCommas(droppedRepeated) + " repeated a vertex)");
+    throw Error(where + ": no cells are left after --sanitize (" + withCommas(r.droppedBad) + " used non-finite "
+                "vertices, " + withCommas(r.droppedRepeated) + " repeated a vertex)");
+}
+
+void sanitize(TetMesh& mesh, const std::string& where) {
+  Repairs r;
+  const std::vector<char> bad = undrawableVertices(mesh, r);
+  const std::vector<std::uint32_t> target = mergeTargets(mesh, bad, r);
+  std::vector<Tet> kept = drawableCells(mesh, bad, target, r);
+  dropDuplicateCells(kept, r);
+  keepOnly(mesh, std::move(kept), r);
+  noteRepairs(mesh, r, where);
   const NonManifold nm = nonManifoldFaces(mesh);
   if (nm.faces > 0)
-    notes.push_back("warning: " + plural(nm.faces, "face is", "faces are") +
-                    " still shared by more than two cells (first: cells " + cellList(nm.firstCells) +
-                    " after --sanitize); --sanitize cannot tell which cell is wrong");
+    mesh.readerNotes.push_back("warning: " + plural(nm.faces, "face is", "faces are") +
+                               " still shared by more than two cells (first: cells " + cellList(nm.firstCells) +
+                               " after --sanitize); --sanitize cannot tell which cell is wrong");
 }
 
 }  // namespace
