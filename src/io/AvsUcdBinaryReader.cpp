@@ -20,7 +20,7 @@ TetMesh readAvsUcdBinary(const std::string& path, const ReadOptions& options) {
   TetMesh mesh = assemble(pieces, path, "AVS UCD binary (.inp)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(reader->GetOutput()));
   noteFirstArrayOnly(mesh, options, pointArrayNames(reader->GetOutput()),
-                "; VTK's binary UCD reader reads every array, the others were dropped");
+                     "; VTK's binary UCD reader reads every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
 }

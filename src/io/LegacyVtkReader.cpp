@@ -34,7 +34,7 @@ TetMesh readLegacyVtk(const std::string& path, const ReadOptions& options) {
   TetMesh mesh = assemble(pieces, path, "VTK legacy (.vtk)", false);
   checkRequestedArrays(mesh, options, pointArrayNames(out));
   noteFirstArrayOnly(mesh, options, pointArrayNames(out),
-                "; VTK's legacy reader parses every array, the others were dropped");
+                     "; VTK's legacy reader parses every array, the others were dropped");
   addWarnings(capture, mesh);
   return mesh;
 }

@@ -55,7 +55,7 @@ TetMesh readPlot3d(const std::string& path, const ReadOptions& options) {
                         "Momentum_Z", "Pressure"});
   if (!options.qFile.empty())
     noteFirstArrayOnly(mesh, options, {"Density", "StagnationEnergy", "Momentum", "Pressure"},
-                  "; no Pressure computed, but VTK's PLOT3D reader reads the whole q file");
+                       "; no Pressure computed, but VTK's PLOT3D reader reads the whole q file");
   addWarnings(capture, mesh);
   return mesh;
 }
