@@ -37,7 +37,7 @@ std::vector<BenchMode> benchModes(const std::string& renderer, const RendererOpt
 // benchModes() of every registered renderer except "reference", in registry order.
 std::vector<BenchMode> allBenchModes(const RendererOptions& base = {});
 
-// `pattern`: comma-separated shell globs (fnmatch), each matched against the whole
+// `pattern`: comma-separated shell globs (core/Glob.h, fnmatch's dialect), each matched against the whole
 // name; "" or "*" matches all.
 bool matchesPattern(const std::string& name, const std::string& pattern);
 
