@@ -39,6 +39,7 @@ find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOParallel IOExodus FiltersGeneral)
 
 include(cmake/EmbedFiles.cmake)
+include(cmake/LinkChecks.cmake)
 file(GLOB PTVR_PRESET_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/presets/*.json")
 file(GLOB PTVR_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.glsl"
   "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.geom"

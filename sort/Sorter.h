@@ -1,7 +1,9 @@
 #pragma once
 // The visibility-sorter interface: given a view, a back-to-front order of the cells of a
-// tetrahedral mesh. Sorters are created by name (createSorter) from the closed list in
-// SorterRegistry.cpp; one test suite (tests/sort/SorterTest.cpp) runs against all of them.
+// tetrahedral mesh. Sorters are created by name (createSorter) from the one list in
+// SorterRegistry.h: the CPU sorters of ptvr_sort, and the GL ones of ptvr_sort_gl once
+// registerGlSorters() has run; one test suite (tests/sort/SorterTest.cpp) runs against
+// all of them.
 //
 // What "back to front" means here is fixed by countVisibilityViolations (below): for every
 // interior face, the cell on the far side of the face plane (seen from the eye) must come
@@ -80,7 +82,7 @@ struct SorterOptions {
   std::string key = "centroid";
 };
 
-// A sorter by name; an unknown name throws Error listing the valid ones:
+// A sorter by name; an unknown name throws Error listing the registered ones:
 //   "--sorter: unknown sorter 'x'; valid: bitonic, mpvonc, radix, std"
 // An unknown options.key throws "--sort-key: unknown depth key 'x'; valid: centroid, power".
 std::unique_ptr<Sorter> createSorter(const std::string& name, const SorterOptions& options = {});

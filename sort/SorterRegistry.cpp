@@ -1,8 +1,9 @@
 #include "sort/SorterRegistry.h"
 
+#include <algorithm>
+
 #include "core/Error.h"
 #include "core/JoinNames.h"
-#include "sort/BitonicSorter.h"
 #include "sort/DepthKeys.h"
 #include "sort/MpvoncSorter.h"
 #include "sort/RadixSorter.h"
@@ -10,20 +11,11 @@
 
 namespace ptvr {
 
-// Alphabetical.
-const std::vector<SorterEntry>& sorterRegistry() {
-  static const std::vector<SorterEntry> registry{
-      {"bitonic",
-       "bitonic sort of depth keys in GL compute shaders, order left on the GPU (approximate)",
-       [](const SorterOptions& o) {
-         return std::make_unique<BitonicSorter>(parseDepthKeyKind(o.key),
-                                                BitonicOptions{defaultBitonicVariant()});
-       },
-       [](const SorterOptions& o) {
-         return std::make_unique<BitonicSorter>(
-             parseDepthKeyKind(o.key),
-             BitonicOptions{.variant = defaultBitonicVariant(), .readback = false});
-       }},
+namespace {
+
+// The CPU sorters, alphabetical; the GL ones are added by registerGlSorters().
+std::vector<SorterEntry>& registry() {
+  static std::vector<SorterEntry> entries{
       {"mpvonc",
        "Williams' MPVONC topological sort of face orientations; exact on convex acyclic meshes",
        [](const SorterOptions& o) {
@@ -38,7 +30,21 @@ const std::vector<SorterEntry>& sorterRegistry() {
          return std::make_unique<StdSorter>(parseDepthKeyKind(o.key));
        }},
   };
-  return registry;
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<SorterEntry>& sorterRegistry() { return registry(); }
+
+void registerSorter(SorterEntry entry) {
+  auto& entries = registry();
+  const auto at = std::lower_bound(entries.begin(), entries.end(), entry.name,
+                                   [](const SorterEntry& e, const std::string& n) { return e.name < n; });
+  if (at != entries.end() && at->name == entry.name)
+    *at = std::move(entry);
+  else
+    entries.insert(at, std::move(entry));
 }
 
 std::vector<std::string> sorterNames() {

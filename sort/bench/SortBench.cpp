@@ -80,7 +80,7 @@ BENCHMARK(meshDerived)->Name("mesh/neighbors+boundaryConvex")->RangeMultiplier(1
 
 const int registered = [] {
   for (const auto& name : sorterNames()) {
-    if (createSorter(name)->needsGL()) continue;  // bitonic: ptvr_bitonic_bench (BitonicBench.cpp)
+    if (createSorter(name)->needsGL()) continue;  // bitonic: ptvr_bitonic_bench (sort/gl/bench)
     for (const std::string key : {"centroid", "power"})
       benchmark::RegisterBenchmark(("sort/" + name + ":" + key).c_str(), sortOnce, name, key)
           ->RangeMultiplier(10)

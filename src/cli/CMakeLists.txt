@@ -9,7 +9,7 @@ add_executable(ptvr main.cpp InfoCommand.cpp RenderCommand.cpp ConvertCommand.cp
   CompareCommand.cpp BenchCommand.cpp PlayCommand.cpp)
 target_include_directories(ptvr PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr PRIVATE ptvr_cli_options ptvr_play ptvr_bench ptvr_io ptvr_image
-  ptvr_builtin_renderers ptvr_sort ptvr_core CLI11::CLI11 ptvr_warnings)
+  ptvr_builtin_renderers ptvr_sort_gl ptvr_sort ptvr_core CLI11::CLI11 ptvr_warnings)
 # `ptvr view` when the viewer library is built (PTVR_WITH_GLFW).
 if(TARGET ptvr_viewer)
   target_sources(ptvr PRIVATE ViewCommand.cpp)

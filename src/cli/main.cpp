@@ -7,9 +7,11 @@
 #include "cli/Commands.h"
 #include "core/Error.h"
 #include "render/Renderer.h"
+#include "sort/gl/GlSorters.h"
 
 int main(int argc, char** argv) {
   ptvr::registerBuiltinRenderers();
+  ptvr::registerGlSorters();  // bitonic joins the CPU sorters: --sorter, --help, bench modes
   CLI::App app{"ptvr: volume rendering of unstructured tetrahedral meshes "
                "(projected tetrahedra, headless through EGL or OSMesa)"};
   app.set_version_flag("--version", "ptvr 0.1.0");

@@ -3,7 +3,7 @@
 ptvr_add_test(ptvr_bench_test LABELS cpu
   SOURCES SceneFileTest.cpp ReferenceCacheTest.cpp StatisticsTest.cpp ModesTest.cpp
     BenchRunTest.cpp
-  LIBS ptvr_bench ptvr_builtin_renderers ptvr_reference ptvr_io ptvr_image ptvr_render ptvr_sort)
+  LIBS ptvr_bench ptvr_builtin_renderers ptvr_reference ptvr_io ptvr_image ptvr_render ptvr_sort ptvr_sort_gl)
 
 # tools/plot_bench.py on a hand-written results.json (a failed mode, an exact mode, a
 # dominated one): the script must run and write the PNG. Only where a Python with

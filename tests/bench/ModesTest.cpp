@@ -6,13 +6,14 @@
 #include "core/Error.h"
 #include "render/Renderer.h"
 #include "sort/Sorter.h"
+#include "sort/gl/GlSorters.h"
 
 using namespace ptvr;
 using namespace ptvr::bench;
 
 namespace {
 // The modes come from what the renderers declare when they register.
-const bool kRegistered = (registerBuiltinRenderers(), true);
+const bool kRegistered = (registerBuiltinRenderers(), registerGlSorters(), true);
 }  // namespace
 
 TEST(BenchModesTest, SorterRendererModesAreTheCrossProductOfSortersAndParameters) {

@@ -6,11 +6,11 @@ ptvr_add_test(hapt_math_test LABELS cpu
 # renderer against analytic images; once per headless backend.
 ptvr_add_test(hapt_gl_test LABELS gl
   SOURCES HaptShaderGLTest.cpp HaptRendererGLTest.cpp
-  LIBS ptvr_hapt ptvr_hapt_math ptvr_gl ptvr_sort ptvr_reference)
+  LIBS ptvr_hapt ptvr_hapt_math ptvr_gl ptvr_sort ptvr_sort_gl ptvr_reference)
 if(PTVR_BUILD_BENCHMARKS)
   # Not a test: per-phase timings on a Kuhn-split grid (`ptvr_hapt_bench [n] [frames]`).
   add_executable(ptvr_hapt_bench HaptBench.cpp)
-  target_link_libraries(ptvr_hapt_bench PRIVATE ptvr_hapt ptvr_sort ptvr_warnings)
+  target_link_libraries(ptvr_hapt_bench PRIVATE ptvr_hapt ptvr_sort ptvr_sort_gl ptvr_warnings)
 endif()
 # The classic (s_front, s_back, length) pre-integration table against the exact segment
 # integral (PreintegrationTableTest), and its GLSL lookup against the C++ one (GLTest).

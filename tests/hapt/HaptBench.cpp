@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hapt/HaptRenderer.h"
+#include "sort/gl/GlSorters.h"
 #include "sort/testing/SyntheticMeshes.h"
 
 using namespace ptvr;
@@ -33,6 +34,7 @@ static TetMesh grid(int n) {
 }
 
 int main(int argc, char** argv) {
+  registerGlSorters();  // [sorter] may be bitonic
   const int n = argc > 1 ? std::atoi(argv[1]) : 55;
   const int frames = argc > 2 ? std::atoi(argv[2]) : 3;
   const std::string backend = argc > 3 ? argv[3] : "egl";

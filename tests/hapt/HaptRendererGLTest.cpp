@@ -15,9 +15,12 @@
 #include "sort/testing/SyntheticMeshes.h"
 #include "reference/ReferenceRenderer.h"
 #include "sort/SorterRegistry.h"
+#include "sort/gl/GlSorters.h"
 
 namespace ptvr {
 namespace {
+
+const bool kGlSorters = (registerGlSorters(), true);  // "bitonic", as the front ends have it
 
 using test::counter;
 using test::hasNote;

@@ -10,7 +10,8 @@
 #include "gl/Bindings.h"
 #include "gl/GL.h"
 #include "gl/Handles.h"
-#include "sort/BitonicSorter.h"
+#include "sort/gl/BitonicSorter.h"
+#include "sort/gl/GlSorters.h"
 #include "sort/DepthKeys.h"
 #include "sort/testing/SyntheticMeshes.h"
 #include "tests/gl/GLTestFixture.h"
@@ -18,6 +19,8 @@
 
 namespace ptvr {
 namespace {
+
+const bool kGlSorters = (registerGlSorters(), true);  // "bitonic" from the registry
 
 using testing::isPermutationOf;
 using testing::kuhnGrid;

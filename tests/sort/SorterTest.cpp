@@ -10,6 +10,7 @@
 
 #include "core/Error.h"
 #include "sort/Sorter.h"
+#include "sort/gl/GlSorters.h"
 #include "sort/testing/SyntheticMeshes.h"
 #include "SortTestUtil.h"
 #ifdef PTVR_SORTER_SUITE_GL
@@ -18,6 +19,10 @@
 
 namespace ptvr {
 namespace {
+
+// Every sorter the front ends offer, the GL ones included (creating one needs no context);
+// each build of the suite then runs the ones it can.
+const bool kGlSorters = (registerGlSorters(), true);
 
 using testing::isPermutationOf;
 using testing::kuhnGrid;

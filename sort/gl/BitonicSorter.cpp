@@ -1,4 +1,4 @@
-#include "sort/BitonicSorter.h"
+#include "sort/gl/BitonicSorter.h"
 
 #include <algorithm>
 #include <bit>

@@ -14,7 +14,7 @@
 #include <random>
 
 #include "gl/Context.h"
-#include "sort/BitonicSorter.h"
+#include "sort/gl/BitonicSorter.h"
 #include "sort/testing/SyntheticMeshes.h"
 
 namespace {
