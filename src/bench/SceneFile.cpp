@@ -13,7 +13,7 @@
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 #include "core/JoinNames.h"
-#include "core/TransferFunction.h"
+#include "io/TransferFunctionFile.h"
 
 namespace ptvr::bench {
 
@@ -220,7 +220,7 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
     view.mesh.timeStep = v.get<int>();
   } else if (key == "tf") {
     const std::string tf = string(w, key, v);
-    view.tf.tf = TransferFunction::isPresetName(tf) ? tf : resolvePath(tf, baseDir, sharedDir);
+    view.tf.tf = isShippedPreset(tf) ? tf : resolvePath(tf, baseDir, sharedDir);
   } else if (key == "scalar_range") {
     view.tf.scalarRange = numberList(w, key, v, 2);
   } else if (key == "unit_distance") {

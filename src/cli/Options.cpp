@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/JoinNames.h"
+#include "io/TransferFunctionFile.h"
 #include "sort/Sorter.h"
 
 namespace ptvr::cli {
@@ -50,7 +51,7 @@ void addViewOptions(CLI::App& app, scene::ViewOptions& view) {
   const char* tfg = "Transfer function";
   app.add_option("--tf", t.tf,
                  "ParaView colour-map preset JSON file, or a shipped preset (" +
-                     joinNames(TransferFunction::presetNames()) +
+                     joinNames(shippedPresetNames()) +
                      "); shipped presets are fitted to the array's range")
       ->capture_default_str()->group(tfg);
   app.add_option("--scalar-range", t.scalarRange, "lo,hi: rescale the transfer function to this range")

@@ -1,20 +1,15 @@
 #include "core/TransferFunction.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <numbers>
 #include <sstream>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include "core/Error.h"
-#include "core/JoinNames.h"
-#include "ptvr_presets.h"
 
 namespace ptvr {
 
@@ -218,42 +213,6 @@ void resample(const std::function<V(double)>& f, double t0, const V& f0, double 
   out.push_back({t1 >= 1.0 ? x1 : x0 + t1 * (x1 - x0), f1});
 }
 
-TransferFunction::ColorSpace parseColorSpace(const std::string& name, const std::string& where) {
-  std::string s = name;
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-  using CS = TransferFunction::ColorSpace;
-  if (s == "rgb") return CS::RGB;
-  if (s == "hsv") return CS::HSV;
-  if (s == "lab" || s == "cielab") return CS::Lab;
-  if (s == "diverging") return CS::Diverging;
-  if (s == "step") return CS::Step;
-  throw Error(where + ": ColorSpace '" + name +
-              "' is not supported; use one of RGB, HSV, Lab (CIELAB), Diverging, Step");
-}
-
-std::vector<double> numbers(const nlohmann::json& obj, const char* key, const std::string& where) {
-  const auto& a = obj.at(key);
-  if (!a.is_array()) throw Error(where + ": " + key + " is not a list of numbers");
-  std::vector<double> v;
-  v.reserve(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!a[i].is_number())
-      throw Error(where + ": " + key + " entry " + std::to_string(i) + " is not a number");
-    v.push_back(a[i].get<double>());
-    if (!std::isfinite(v.back()))
-      throw Error(where + ": " + key + " entry " + std::to_string(i) + " is not finite");
-  }
-  if (v.size() % 4 != 0)
-    throw Error(where + ": " + key + " has " + std::to_string(v.size()) +
-                " numbers, not a multiple of 4");
-  if (v.empty()) throw Error(where + ": " + key + " is empty");
-  for (std::size_t i = 4; i < v.size(); i += 4)
-    if (v[i] < v[i - 4])
-      throw Error(where + ": " + key + " node " + std::to_string(i / 4) + " has x = " + num(v[i]) +
-                  ", below the previous node's " + num(v[i - 4]) + " (x must not decrease)");
-  return v;
-}
-
 }  // namespace
 
 // --- exact curves ---------------------------------------------------------------------
@@ -376,84 +335,19 @@ glm::dvec4 TransferFunction::evaluate(double s) const {
   return {a.rgb + t * (b.rgb - a.rgb), a.opacity + t * (b.opacity - a.opacity)};
 }
 
-// --- ParaView presets ---------------------------------------------------------------------
+// --- VTK's colour and opacity functions -------------------------------------------------
 
-TransferFunction TransferFunction::fromParaViewJsonText(const std::string& text,
-                                                        const std::string& source,
-                                                        const std::string& presetName) {
-  const std::string where = "TransferFunction: " + source;
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(where + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number that overflows a double
-    throw Error(where + ": not valid JSON: " + e.what());
-  }
-  // ParaView exports a list of presets; a single object is accepted too.
-  const nlohmann::json* preset = nullptr;
-  if (doc.is_object()) {
-    preset = &doc;
-  } else if (doc.is_array()) {
-    if (doc.empty()) throw Error(where + ": the preset list is empty");
-    std::string names;
-    for (std::size_t i = 0; i < doc.size(); ++i) {
-      if (!doc[i].is_object())
-        throw Error(where + ": preset list entry " + std::to_string(i) + " is not an object");
-      const std::string n = doc[i].contains("Name") && doc[i]["Name"].is_string()
-                                ? doc[i]["Name"].get<std::string>()
-                                : std::string();
-      if (!preset && (presetName.empty() || n == presetName)) preset = &doc[i];
-      names += (names.empty() ? "'" : ", '") + n + "'";
-    }
-    if (!preset) throw Error(where + ": no preset Name '" + presetName + "'; the file has " + names);
-  } else {
-    throw Error(where + ": expected a preset object or a list of them");
-  }
-  const nlohmann::json& p = *preset;
-  if (!p.contains("RGBPoints")) {
-    if (p.contains("IndexedColors"))
-      throw Error(where + ": RGBPoints missing (categorical IndexedColors presets are not supported)");
-    throw Error(where + ": RGBPoints missing");
-  }
-  const std::vector<double> rgbPoints = numbers(p, "RGBPoints", where);
-  ColorSpace space = ColorSpace::RGB;
-  if (p.contains("ColorSpace")) {
-    if (!p["ColorSpace"].is_string()) throw Error(where + ": ColorSpace is not a string");
-    space = parseColorSpace(p["ColorSpace"].get<std::string>(), where);
-  }
-  std::vector<Sample<glm::dvec3>> colour;
-  for (std::size_t i = 0; i < rgbPoints.size(); i += 4) {
-    const glm::dvec3 c{rgbPoints[i + 1], rgbPoints[i + 2], rgbPoints[i + 3]};
-    for (int k = 0; k < 3; ++k)
-      if (c[k] < 0 || c[k] > 1)
-        throw Error(where + ": RGBPoints node " + std::to_string(i / 4) + " has colour (" +
-                    num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ") outside [0,1]");
-    colour.push_back({rgbPoints[i], c});
-  }
-  std::vector<double> points;
-  if (p.contains("Points")) {
-    points = numbers(p, "Points", where);
-  } else {
-    // ParaView's default opacity: a ramp from 0 to 1 over the colour range.
-    points = {colour.front().x, 0.0, 0.5, 0.0, colour.back().x, 1.0, 0.5, 0.0};
-  }
-  for (std::size_t i = 0; i < points.size(); i += 4) {
-    const std::string node = "Points node " + std::to_string(i / 4);
-    if (points[i + 1] < 0)
-      throw Error(where + ": " + node + " has opacity " + num(points[i + 1]) + " (must be ≥ 0)");
-    if (points[i + 2] < 0 || points[i + 2] > 1)
-      throw Error(where + ": " + node + " has midpoint " + num(points[i + 2]) + " outside [0,1]");
-    if (points[i + 3] < 0 || points[i + 3] > 1)
-      throw Error(where + ": " + node + " has sharpness " + num(points[i + 3]) + " outside [0,1]");
-  }
-
+TransferFunction TransferFunction::fromVtkNodes(ColorSpace space,
+                                                const std::vector<ColorNode>& colour,
+                                                const std::vector<OpacityNode>& opacity) {
+  if (colour.empty() || opacity.empty())
+    throw Error("TransferFunction::fromVtkNodes: needs at least one colour and one opacity node");
   std::size_t added = 0;
   // Colour: linear in RGB already, or resampled from the colour space's curve.
-  std::vector<Sample<glm::dvec3>> rgb{colour.front()};
+  std::vector<Sample<glm::dvec3>> rgb{{colour.front().x, colour.front().rgb}};
   for (std::size_t k = 0; k + 1 < colour.size(); ++k) {
-    const auto& a = colour[k];
-    const auto& b = colour[k + 1];
+    const Sample<glm::dvec3> a{colour[k].x, colour[k].rgb};
+    const Sample<glm::dvec3> b{colour[k + 1].x, colour[k + 1].rgb};
     if (a.x == b.x || space == ColorSpace::RGB) {
       rgb.push_back(b);
     } else if (space == ColorSpace::Step) {
@@ -469,10 +363,11 @@ TransferFunction TransferFunction::fromParaViewJsonText(const std::string& text,
   }
   // Opacity: linear pieces, two linear pieces meeting at the midpoint, a step at the
   // midpoint, or the resampled Hermite curve on each side of the midpoint.
-  std::vector<Sample<double>> alpha{{points[0], points[1]}};
-  for (std::size_t i = 0; i + 4 < points.size(); i += 4) {
-    const double x1 = points[i], y1 = points[i + 1], mid = points[i + 2], sharp = points[i + 3];
-    const double x2 = points[i + 4], y2 = points[i + 5];
+  std::vector<Sample<double>> alpha{{opacity.front().x, opacity.front().opacity}};
+  for (std::size_t k = 0; k + 1 < opacity.size(); ++k) {
+    const double x1 = opacity[k].x, y1 = opacity[k].opacity, mid = opacity[k].midpoint,
+                 sharp = opacity[k].sharpness;
+    const double x2 = opacity[k + 1].x, y2 = opacity[k + 1].opacity;
     const double m = std::clamp(mid, 0.00001, 0.99999);
     const double xm = x1 + m * (x2 - x1);
     if (x1 == x2 || y1 == y2 || (mid == 0.5 && sharp < 0.01)) {
@@ -512,50 +407,7 @@ TransferFunction TransferFunction::fromParaViewJsonText(const std::string& text,
   }
   TransferFunction tf(std::move(nodes));
   tf.resampled_ = added;
-  if (p.contains("Name") && p["Name"].is_string()) tf.name = p["Name"].get<std::string>();
   return tf;
-}
-
-TransferFunction TransferFunction::fromParaViewJson(const std::string& path,
-                                                    const std::string& presetName) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("TransferFunction: " + path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return fromParaViewJsonText(text.str(), path, presetName);
-}
-
-TransferFunction TransferFunction::load(const std::string& nameOrPath) {
-  for (const std::string& key : {nameOrPath, nameOrPath + ".json"}) {
-    if (const auto data = ptvr::presets::find(key)) {
-      TransferFunction tf = fromParaViewJsonText(std::string(*data), "preset " + key);
-      if (tf.name.empty()) tf.name = key.substr(0, key.size() - 5);
-      return tf;
-    }
-  }
-  std::ifstream probe(nameOrPath);
-  if (!probe) {
-    throw Error("TransferFunction::load: '" + nameOrPath + "' is neither a shipped preset (" +
-                joinNames(presetNames()) + ") nor a readable file");
-  }
-  return fromParaViewJson(nameOrPath);
-}
-
-bool TransferFunction::isPresetName(const std::string& name) {
-  for (const auto& p : presetNames())
-    if (name == p || name == p + ".json") return true;
-  return false;
-}
-
-std::vector<std::string> TransferFunction::presetNames() {
-  std::vector<std::string> names;
-  for (const auto n : ptvr::presets::names()) {
-    std::string s(n);
-    if (s.size() > 5 && s.ends_with(".json")) s.resize(s.size() - 5);
-    names.push_back(s);
-  }
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 }  // namespace ptvr

@@ -8,14 +8,13 @@
 // τ(s) = opacity(s) / unitDistance per world unit. Outside [front, back] breakpoints the
 // value is clamped to the end values (VTK's Clamping on).
 //
-// Loaded from ParaView colour-map preset JSON: RGBPoints [x, r, g, b, ...] and Points
-// [x, opacity, midpoint, sharpness, ...], or the one-element list ParaView exports.
-// Non-linear pieces (midpoint ≠ 0.5 or sharpness ≠ 0, or a ColorSpace other than RGB)
-// are resampled into linear pieces until no piece deviates from VTK's exact curve by
-// kResampleTolerance or more; `resampledPieces` says how many were added. Without
-// "Points" the opacity is ParaView's default: a ramp from 0 to 1 over the RGBPoints
-// range. x values must not decrease (equal x = a step). Colour and opacity keep their
-// own x values (no separate normalisation); each is clamped outside its own nodes.
+// Built from VTK's colour and opacity functions (fromVtkNodes: the nodes of a ParaView
+// colour-map preset; io/TransferFunctionFile.h reads the preset files and the shipped
+// presets). Non-linear pieces (midpoint ≠ 0.5 or sharpness ≠ 0, or a colour space other
+// than RGB) are resampled into linear pieces until no piece deviates from VTK's exact
+// curve by kResampleTolerance or more; `resampledPieces` says how many were added. x
+// values must not decrease (equal x = a step). Colour and opacity keep their own x
+// values (no separate normalisation); each is clamped outside its own nodes.
 #include <span>
 #include <string>
 #include <vector>
@@ -40,17 +39,6 @@ public:
   // [0,1], and for a unitDistance that is not positive and finite.
   explicit TransferFunction(std::vector<Node> nodes, double unitDistance = 1.0);
 
-  // Reads a ParaView preset JSON file; `name` picks one preset from a list file (empty:
-  // the first). Throws Error naming the file and the key at fault.
-  static TransferFunction fromParaViewJson(const std::string& path,
-                                           const std::string& name = {});
-  // A shipped preset by name ("default", ...), or a file path.
-  static TransferFunction load(const std::string& nameOrPath);
-  static std::vector<std::string> presetNames();
-  // True when `name` names a shipped preset ("viridis" or "viridis.json"), which `load`
-  // reads from the embedded presets rather than from a file.
-  static bool isPresetName(const std::string& name);
-
   // Maps the breakpoints linearly from their current range onto [lo, hi]. lo == hi
   // gives a step at that value; a single-valued function moves to (lo + hi) / 2.
   // Throws Error if lo > hi or either is not finite.
@@ -70,7 +58,7 @@ public:
   std::size_t resampledPieces() const { return resampled_; }
   std::string name;
 
-  // --- the exact curves the resampling approximates (public for the tests) ---------
+  // --- VTK's functions: their exact curves (public for the tests) and their nodes ----
   // Colour spaces of vtkColorTransferFunction, as ParaView presets name them in
   // "ColorSpace" ("RGB", "HSV", "Lab" or "CIELAB", "Diverging", "Step").
   enum class ColorSpace { RGB, HSV, Lab, Diverging, Step };
@@ -82,9 +70,24 @@ public:
   // vtkPiecewiseFunction's value between nodes of values y1 and y2 at fraction t in
   // [0,1], shaped by the left node's midpoint and sharpness (0.5, 0: linear).
   static double shapeOpacity(double y1, double y2, double midpoint, double sharpness, double t);
-  // Parses preset JSON text as fromParaViewJson does; `source` names it in messages.
-  static TransferFunction fromParaViewJsonText(const std::string& text, const std::string& source,
-                                               const std::string& name = {});
+
+  // A node of vtkColorTransferFunction (a preset's RGBPoints) and of vtkPiecewiseFunction
+  // (its Points).
+  struct ColorNode {
+    double x;
+    glm::dvec3 rgb;
+  };
+  struct OpacityNode {
+    double x, opacity, midpoint = 0.5, sharpness = 0.0;
+  };
+  // The function VTK draws from these nodes, as linear pieces: colour interpolated in
+  // `space`, opacity shaped by each node's midpoint and sharpness, both resampled within
+  // kResampleTolerance and merged into one list of breakpoints. Expects what a preset
+  // reader checks (io/TransferFunctionFile.cpp): x not decreasing, colours in [0,1],
+  // opacity ≥ 0, midpoint and sharpness in [0,1]; the constructor's checks still apply.
+  // Throws Error when either list is empty.
+  static TransferFunction fromVtkNodes(ColorSpace space, const std::vector<ColorNode>& colour,
+                                       const std::vector<OpacityNode>& opacity);
   // Largest deviation allowed between a resampled piece and the exact curve.
   static constexpr double kResampleTolerance = 1e-3;
 

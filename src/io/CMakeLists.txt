@@ -10,3 +10,10 @@ target_sources(ptvr_io PRIVATE Series.cpp)
 # the base step's.
 find_package(ZLIB REQUIRED)
 target_link_libraries(ptvr_io PRIVATE ZLIB::ZLIB)
+
+# Transfer functions from ParaView preset JSON, and the presets shipped inside ptvr
+# (presets/*.json, embedded at build time).
+ptvr_embed_files(ptvr_presets NAMESPACE ptvr::presets BASE_DIR "${PROJECT_SOURCE_DIR}/presets"
+  FILES ${PTVR_PRESET_FILES})
+target_sources(ptvr_io PRIVATE TransferFunctionFile.cpp)
+target_link_libraries(ptvr_io PRIVATE ptvr_presets nlohmann_json::nlohmann_json)

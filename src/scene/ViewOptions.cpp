@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "io/TransferFunctionFile.h"
 #include "scene/OptionParse.h"
 
 namespace ptvr::scene {
@@ -45,7 +46,7 @@ SeriesOptions seriesOptions(const MeshOptions& mesh) {
 }
 
 void checkTfRange(const std::string& tfRange, const TfOptions& tf) {
-  if (tfRange == "fixed" && TransferFunction::isPresetName(tf.tf) && !tf.scalarRange)
+  if (tfRange == "fixed" && isShippedPreset(tf.tf) && !tf.scalarRange)
     throw Error("--tf-range fixed: the shipped preset '" + tf.tf +
                 "' has no data range of its own; give --scalar-range lo,hi or a transfer-function file");
   if (tfRange == "global" && tf.scalarRange)
@@ -63,11 +64,11 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   // rescales either.
   const auto& t = view.tf;
   try {
-    scene.tf = TransferFunction::load(t.tf);
+    scene.tf = loadTransferFunction(t.tf);
   } catch (const Error& e) {
     throw Error(std::string("--tf: ") + e.what());
   }
-  const bool isPreset = TransferFunction::isPresetName(t.tf);
+  const bool isPreset = isShippedPreset(t.tf);
   if (t.scalarRange) {
     const auto [lo, hi] = parsePair("--scalar-range", *t.scalarRange);
     if (!(lo <= hi)) throw Error("--scalar-range: '" + *t.scalarRange + "': lo must not exceed hi");

@@ -23,6 +23,7 @@
 #include "gl/WindowContext.h"
 #include "image/ImageIO.h"
 #include "io/Series.h"
+#include "io/TransferFunctionFile.h"
 #include "play/RangeScan.h"
 #include "sort/Sorter.h"
 #include "play/StepMesh.h"
@@ -156,7 +157,7 @@ private:
     scheduler_.invalidate();
   }
   void setTf(const std::string& name) {
-    TransferFunction tf = TransferFunction::load(name);  // Error names the preset
+    TransferFunction tf = loadTransferFunction(name);  // Error names the preset
     if (tf.name.empty()) tf.name = name;
     baseTf_ = std::move(tf);
     tfName_ = name;
@@ -510,8 +511,8 @@ private:
       }
     }
     ImGui::Separator();
-    std::vector<std::string> presets = TransferFunction::presetNames();
-    if (!TransferFunction::isPresetName(tfName_)) presets.insert(presets.begin(), tfName_);
+    std::vector<std::string> presets = shippedPresetNames();
+    if (!isShippedPreset(tfName_)) presets.insert(presets.begin(), tfName_);
     std::string tf = tfName_;
     if (combo("tf", tf, presets)) runGuarded([&] { setTf(tf); });
     float opacity = float(opacityScale_);

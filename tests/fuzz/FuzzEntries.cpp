@@ -6,12 +6,12 @@
 #include "bench/SceneFile.h"
 #include "core/Error.h"
 #include "core/IsoSurface.h"
-#include "core/TransferFunction.h"
 #include "io/AvsUcdReader.h"
 #include "io/InputChecks.h"
 #include "io/MeshInfo.h"
 #include "io/OffReader.h"
 #include "io/Series.h"
+#include "io/TransferFunctionFile.h"
 
 namespace ptvr::fuzz {
 namespace {
@@ -48,7 +48,7 @@ void runUcd(std::string_view data) {
 }
 
 void runTf(std::string_view data) {
-  TransferFunction tf = TransferFunction::fromParaViewJsonText(std::string(data), "fuzz.json");
+  TransferFunction tf = parseParaViewPreset(std::string(data), "fuzz.json");
   double sum = 0;
   for (double s : {tf.lo(), tf.hi(), 0.5 * (tf.lo() + tf.hi()), -1e30, 1e30}) sum += tf.evaluate(s).a;
   if (!std::isfinite(sum)) throw std::logic_error("fuzz tf: non-finite opacity from a valid preset");
@@ -80,7 +80,7 @@ const std::vector<Target>& targets() {
   static const std::vector<Target> kTargets = {
       {"off", "tetrahedral .off reader (io::parseOffText + finishMesh, with and without --sanitize)", runOff},
       {"ucd", "ASCII AVS UCD reader (io::parseAvsUcdAsciiText + finishMesh, both modes)", runUcd},
-      {"tf", "ParaView transfer-function JSON (TransferFunction::fromParaViewJsonText)", runTf},
+      {"tf", "ParaView transfer-function JSON (parseParaViewPreset)", runTf},
       {"pvd", "ParaView .pvd series list (parsePvd)", runPvd},
       {"iso", "--iso and --light parsers (parseIsoSurfaces, parseLight)", runIso},
       {"scene", "bench scene file (bench::parseSceneFileText)", runScene},

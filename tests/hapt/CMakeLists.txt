@@ -6,7 +6,7 @@ ptvr_add_test(hapt_math_test LABELS cpu
 # renderer against analytic images; once per headless backend.
 ptvr_add_test(hapt_gl_test LABELS gl
   SOURCES HaptShaderGLTest.cpp HaptRendererGLTest.cpp
-  LIBS ptvr_hapt ptvr_hapt_math ptvr_gl ptvr_sort ptvr_sort_gl ptvr_reference)
+  LIBS ptvr_hapt ptvr_hapt_math ptvr_gl ptvr_sort ptvr_sort_gl ptvr_reference ptvr_io)
 if(PTVR_BUILD_BENCHMARKS)
   # Not a test: per-phase timings on a Kuhn-split grid (`ptvr_hapt_bench [n] [frames]`).
   add_executable(ptvr_hapt_bench HaptBench.cpp)
@@ -16,10 +16,10 @@ endif()
 # integral (PreintegrationTableTest), and its GLSL lookup against the C++ one (GLTest).
 ptvr_add_test(hapt_preint_table_test LABELS cpu
   SOURCES PreintegrationTableTest.cpp
-  LIBS ptvr_hapt_math)
+  LIBS ptvr_hapt_math ptvr_io)
 ptvr_add_test(hapt_preint_table_gl_test LABELS gl
   SOURCES PreintegrationTableGLTest.cpp
-  LIBS ptvr_hapt_math ptvr_gl ptvr_shaders)
+  LIBS ptvr_hapt_math ptvr_gl ptvr_shaders ptvr_io)
 # Iso-surfaces in the HAPT renderer: shaders/iso_shade.glsl against core/IsoSurface.h,
 # and images of small meshes against a per-pixel composition (both interpolation modes).
 ptvr_add_test(hapt_iso_gl_test LABELS gl

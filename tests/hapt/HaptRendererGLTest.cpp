@@ -10,6 +10,7 @@
 
 #include "gl/Context.h"
 #include "hapt/HaptRenderer.h"
+#include "io/TransferFunctionFile.h"
 #include "../common/StatsChecks.h"
 #include "../common/TestScene.h"
 #include "sort/testing/SyntheticMeshes.h"
@@ -359,7 +360,7 @@ double maxAbsDiff(const ImageRGBA& a, const ImageRGBA& b) {
 TEST_P(HaptRendererGLTest, CullingLeavesTheImageUnchanged) {
   const TetMesh mesh = cubeBlock(6, {1e6, -2e6, 5e5});
   Scene scene = makeScene(mesh, false, 1.0, {1, 1, 1});
-  scene.tf = TransferFunction::load("peak");
+  scene.tf = loadTransferFunction("peak");
   scene.tf.rescale(0.0, 1.0);
   for (const std::string sorter : {"radix", "bitonic"}) {
     FrameStats on, off;
@@ -457,7 +458,7 @@ TEST_P(HaptRendererGLTest, TextureBufferFetchMatchesStorageBuffers) {
 TEST_P(HaptRendererGLTest, SortIsSkippedWhileTheViewStays) {
   const TetMesh mesh = cubeBlock(4, {0, 0, 0});
   Scene scene = makeScene(mesh, false, 1.0, {1, 1, 1});
-  scene.tf = TransferFunction::load("peak");
+  scene.tf = loadTransferFunction("peak");
   scene.tf.rescale(0.0, 1.0);
   for (const std::string sorter : {"radix", "bitonic"}) {
     HaptRenderer renderer({.backend = GetParam(), .sorter = sorter});

@@ -22,6 +22,7 @@
 #include "gl/Program.h"
 #include "hapt/PreintegrationTable.h"
 #include "hapt/SegmentIntegration.h"
+#include "io/TransferFunctionFile.h"
 
 namespace ptvr {
 namespace {
@@ -108,7 +109,7 @@ std::vector<glm::vec4> makeInputs(const ppi::PreintegrationTable& t) {
 
 TEST_P(PreintegrationTableGLTest, GlslMatchesCppLookup) {
   for (const char* preset : {"default", "peak"}) {
-    const TransferFunction tf = TransferFunction::load(preset);
+    const TransferFunction tf = loadTransferFunction(preset);
     for (ppi::LengthAxis axis : {ppi::LengthAxis::Log, ppi::LengthAxis::Sqrt, ppi::LengthAxis::Linear}) {
       const ppi::PreintegrationTable t(tf, 0.0, 1.0, 8.0,
                                        {.scalarSamples = 64, .lengthSamples = 32, .lengthAxis = axis});
@@ -151,7 +152,7 @@ TEST_P(PreintegrationTableGLTest, GlslMatchesCppLookup) {
 // Not a test: what 1M lookups cost per texture format (run with PTVR_PREINT_SWEEP=1).
 TEST_P(PreintegrationTableGLTest, LookupCostPerFormat) {
   if (!std::getenv("PTVR_PREINT_SWEEP")) GTEST_SKIP() << "set PTVR_PREINT_SWEEP=1";
-  const TransferFunction tf = TransferFunction::load("default");
+  const TransferFunction tf = loadTransferFunction("default");
   const ppi::PreintegrationTable t(tf, 0.0, 1.0, 8.0);
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0.f, 1.f);

@@ -13,6 +13,7 @@
 #include "core/Error.h"
 #include "hapt/PreintegrationTable.h"
 #include "hapt/SegmentIntegration.h"
+#include "io/TransferFunctionFile.h"
 
 namespace ptvr::ppi {
 namespace {
@@ -60,7 +61,7 @@ const char* axisName(LengthAxis a) {
 }
 
 TEST(PreintegrationTable, RejectsBadArguments) {
-  const TransferFunction tf = TransferFunction::load("default");
+  const TransferFunction tf = loadTransferFunction("default");
   auto message = [&](double lo, double hi, double len, int n, int nl) {
     try {
       PreintegrationTable t(tf, lo, hi, len, {.scalarSamples = n, .lengthSamples = nl});
@@ -78,7 +79,7 @@ TEST(PreintegrationTable, RejectsBadArguments) {
 }
 
 TEST(PreintegrationTable, TexelsAreTheExactSegmentIntegrals) {
-  const TransferFunction tf = TransferFunction::load("peak");
+  const TransferFunction tf = loadTransferFunction("peak");
   for (LengthAxis axis : {LengthAxis::Linear, LengthAxis::Sqrt, LengthAxis::Log}) {
     const PreintegrationTable t(tf, -0.1, 1.1, 3.0,
                                 {.scalarSamples = 17, .lengthSamples = 9, .lengthAxis = axis});
@@ -110,7 +111,7 @@ TEST(PreintegrationTable, FastBuildMatchesReferenceBuild) {
   TransferFunction step({{0.2, glm::dvec3(1, 0, 0), 0.0}, {0.5, glm::dvec3(0, 1, 0), 3.0},
                          {0.5, glm::dvec3(0, 0, 1), 0.5}, {0.9, glm::dvec3(1, 1, 0), 0.0}});
   for (const TransferFunction& tf :
-       {TransferFunction::load("default"), TransferFunction::load("peak"), step}) {
+       {loadTransferFunction("default"), loadTransferFunction("peak"), step}) {
     for (double maxLength : {0.05, 30.0}) {
       PreintegrationTableConfig config{.scalarSamples = 33, .lengthSamples = 17};
       config.build = PreintegrationBuild::Reference;
@@ -177,7 +178,7 @@ TEST(PreintegrationTable, LookupErrorAgainstExactIntegral) {
       {"peak", 8.0, 128, 64, LengthAxis::Log, 5e-2, 1.5e-3},
   };
   for (const Case& c : cases) {
-    const TransferFunction tf = TransferFunction::load(c.preset);
+    const TransferFunction tf = loadTransferFunction(c.preset);
     const PreintegrationTable t(tf, 0.0, 1.0, c.maxLength,
                                 {.scalarSamples = c.n, .lengthSamples = c.nl, .lengthAxis = c.axis});
     const ErrorStats uniform = lookupError(t, tf, 20000, LengthDistribution::Uniform);
@@ -198,7 +199,7 @@ TEST(PreintegrationTable, ErrorVersusSizeSweep) {
     int n, nl;
   };
   for (const char* preset : {"default", "peak"}) {
-    const TransferFunction tf = TransferFunction::load(preset);
+    const TransferFunction tf = loadTransferFunction(preset);
     const double tauMax = std::string(preset) == "peak" ? 1.0 : 0.5;
     for (double depth : {0.1, 8.0}) {
       for (Size s : {Size{32, 16}, Size{64, 32}, Size{128, 32}, Size{128, 64}, Size{256, 64}})
@@ -219,7 +220,7 @@ TEST(PreintegrationTable, ErrorVersusSizeSweep) {
       for (int threads : {1, 2}) {
         PreintegrationTableConfig config{.threads = threads};
         config.build = build;
-        const PreintegrationTable t(TransferFunction::load(preset), 0.0, 1.0, 8.0, config);
+        const PreintegrationTable t(loadTransferFunction(preset), 0.0, 1.0, 8.0, config);
         std::printf("build 128x128x64 %s, %s, %d thread(s): %.3f s\n", preset,
                     build == PreintegrationBuild::Fast ? "fast" : "reference", threads,
                     t.buildSeconds());

@@ -12,6 +12,7 @@
 #include "core/Camera.h"
 #include "core/TetMesh.h"
 #include "io/MeshWriter.h"
+#include "io/TransferFunctionFile.h"
 #include "render/Scene.h"
 #include "sort/testing/SyntheticMeshes.h"
 
@@ -73,7 +74,7 @@ inline Scene testScene(const TetMesh& mesh, std::size_t array, int size = 24) {
   s.camera.elevation(20);
   s.camera.orthogonalizeViewUp();
   s.camera.resetClippingRange(mesh.bounds());
-  s.tf = TransferFunction::load("default");
+  s.tf = loadTransferFunction("default");
   s.tf.rescale(0.0, 1.0);
   s.tf.setUnitDistance(1.0);
   return s;
