@@ -20,6 +20,7 @@
 #include "image/ImageIO.h"
 #include "io/Series.h"
 #include "play/Player.h"
+#include "scene/IsoOptionText.h"
 #include "sort/Sorter.h"
 
 namespace ptvr::bench {

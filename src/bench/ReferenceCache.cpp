@@ -12,6 +12,7 @@
 #include "core/Hash.h"
 #include "core/IsoSurface.h"
 #include "image/ImageIO.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::bench {
 

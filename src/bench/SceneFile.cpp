@@ -14,6 +14,7 @@
 #include "core/IsoSurface.h"
 #include "core/JoinNames.h"
 #include "io/TransferFunctionFile.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::bench {
 

@@ -1,6 +1,6 @@
 # GL-free, VTK-free core: the mesh model, camera, transfer function and image type.
-# Parsers of files live above it (io/TransferFunctionFile for presets); ptvr_forbid_links
-# keeps it that way.
+# Parsers of files and option text live above it (io/TransferFunctionFile for presets,
+# scene/IsoOptionText for --iso and --light); ptvr_forbid_links keeps it that way.
 add_library(ptvr_core STATIC TetMesh.cpp Camera.cpp TransferFunction.cpp
   VertexGradients.cpp IsoSurface.cpp)
 target_include_directories(ptvr_core PUBLIC "${PROJECT_SOURCE_DIR}/src")

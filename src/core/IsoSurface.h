@@ -1,7 +1,8 @@
 #pragma once
 // Iso-surfaces drawn inside the volume (`--iso`), the light that shades them (`--light`),
 // and the shading both renderers use. GL-free; shaders/iso_shade.glsl mirrors
-// shadeIsoSurface() and isoCrossed().
+// shadeIsoSurface() and isoCrossed(). The option text is parsed in
+// scene/IsoOptionText.h.
 //
 // Conventions shared by every renderer, so their images agree:
 // - A segment whose scalar goes linearly from s0 to s1 crosses the surface at value v
@@ -19,8 +20,6 @@
 //   h = normalize(l + e). The surface is premultiplied: (rgb·opacity, opacity).
 #include <cmath>
 #include <cstddef>
-#include <string>
-#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -44,19 +43,9 @@ struct Light {
   bool needsNormals() const { return diffuse != 0 || specular != 0; }
 };
 
-// Parses `--iso` text: "v1[:colour[:opacity]],v2[:colour[:opacity]],…". A colour is a
-// name (white, black, red, green, blue, yellow, cyan, magenta, orange, gray) or hex
-// (#rrggbb or rrggbb); without one, surfaces take the colours of a fixed palette in
-// order. Opacity defaults to 1. Throws Error naming `option` and the item at fault.
-std::vector<IsoSurface> parseIsoSurfaces(const std::string& option, const std::string& text);
-// Parses `--light`: "headlight", or "x,y,z" (a point light at that world position),
-// optionally followed by ":ambient,diffuse,specular,shininess"; or "none": no lighting,
-// the surfaces show their own colour (ambient 1, diffuse 0, specular 0).
-Light parseLight(const std::string& option, const std::string& text);
-// The palette colour for the i-th surface given without a colour.
+// The palette colour for the i-th surface given without a colour (`--iso 0.5,0.7`, or one
+// added in the viewer).
 glm::dvec3 isoPaletteColor(std::size_t i);
-// "v:#rrggbb:opacity,…" that parseIsoSurfaces reads back to the same surfaces.
-std::string formatIsoSurfaces(const std::vector<IsoSurface>& surfaces);
 
 // True when the segment s0 → s1 crosses `value` (the half-open rule above).
 inline bool isoCrossed(double s0, double s1, double value) {

@@ -4,3 +4,5 @@
 add_library(ptvr_scene STATIC ViewOptions.cpp OptionParse.cpp)
 target_include_directories(ptvr_scene PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_scene PUBLIC ptvr_io ptvr_render ptvr_core glm::glm PRIVATE ptvr_warnings)
+# The text of --iso and --light, parsed into core's IsoSurface and Light.
+target_sources(ptvr_scene PRIVATE IsoOptionText.cpp)

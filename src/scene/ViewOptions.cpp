@@ -4,6 +4,7 @@
 
 #include "core/Error.h"
 #include "io/TransferFunctionFile.h"
+#include "scene/IsoOptionText.h"
 #include "scene/OptionParse.h"
 
 namespace ptvr::scene {

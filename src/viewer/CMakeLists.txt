@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 add_library(ptvr_viewer_control STATIC CameraControl.cpp Script.cpp StepLoader.cpp)
 target_include_directories(ptvr_viewer_control PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_viewer_control PUBLIC ptvr_play ptvr_io ptvr_core glm::glm
-  PRIVATE ptvr_warnings Threads::Threads)
+  PRIVATE ptvr_scene ptvr_warnings Threads::Threads)
 
 if(NOT PTVR_WITH_GLFW)
   return()
@@ -16,5 +16,5 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(ptvr_viewer STATIC Viewer.cpp ImagePresenter.cpp ContextSwitch.cpp)
 # ptvr_gl is public: ImagePresenter.h holds GL handles.
 target_link_libraries(ptvr_viewer PUBLIC ptvr_viewer_control ptvr_play ptvr_io ptvr_render ptvr_gl ptvr_core
-  PRIVATE ptvr_image ptvr_sort PkgConfig::GLFW PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS}
+  PRIVATE ptvr_scene ptvr_image ptvr_sort PkgConfig::GLFW PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS}
   ptvr_warnings)

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "core/Error.h"
-#include "core/IsoSurface.h"
 #include "core/JoinNames.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::viewer {
 

@@ -27,6 +27,7 @@
 #include "play/RangeScan.h"
 #include "sort/Sorter.h"
 #include "play/StepMesh.h"
+#include "scene/IsoOptionText.h"
 #include "viewer/CameraControl.h"
 #include "viewer/ContextSwitch.h"
 #include "viewer/FrameScheduler.h"

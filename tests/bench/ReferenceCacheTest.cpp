@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/ReferenceCache.h"
+#include "scene/IsoOptionText.h"
 
 using namespace ptvr;
 using namespace ptvr::bench;

@@ -6,6 +6,7 @@
 #include "bench/SceneFile.h"
 #include "core/Error.h"
 #include "core/IsoSurface.h"
+#include "scene/IsoOptionText.h"
 
 using namespace ptvr::bench;
 

@@ -8,10 +8,10 @@ option(PTVR_FUZZ "Build the libFuzzer targets (clang only; see tools/fuzz.sh)" O
 
 set(ptvr_fuzz_targets off ucd tf pvd iso scene)
 # SceneFile.cpp is compiled in rather than linking ptvr_bench, which would pull in every
-# renderer and GL: the scene parser needs only the option structs and the core.
+# renderer and GL: the scene parser needs only the option layer (ptvr_scene) and io.
 add_library(ptvr_fuzz_entries STATIC FuzzEntries.cpp "${PROJECT_SOURCE_DIR}/src/bench/SceneFile.cpp")
 target_include_directories(ptvr_fuzz_entries PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_fuzz_entries PUBLIC ptvr_io ptvr_core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(ptvr_fuzz_entries PUBLIC ptvr_scene ptvr_io ptvr_core CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE ptvr_warnings)
 
 ptvr_add_test(ptvr_fuzz_replay_test LABELS cpu SOURCES FuzzReplayTest.cpp LIBS ptvr_fuzz_entries)

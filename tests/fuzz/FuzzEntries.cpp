@@ -5,13 +5,13 @@
 
 #include "bench/SceneFile.h"
 #include "core/Error.h"
-#include "core/IsoSurface.h"
 #include "io/AvsUcdReader.h"
 #include "io/InputChecks.h"
 #include "io/MeshInfo.h"
 #include "io/OffReader.h"
 #include "io/Series.h"
 #include "io/TransferFunctionFile.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::fuzz {
 namespace {

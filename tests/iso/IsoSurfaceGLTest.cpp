@@ -32,6 +32,7 @@
 #include "../common/StatsChecks.h"
 #include "../common/TestScene.h"
 #include "reference/ReferenceRenderer.h"
+#include "scene/IsoOptionText.h"
 #include "sort/testing/SyntheticMeshes.h"
 
 namespace ptvr {
