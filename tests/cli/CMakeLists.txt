@@ -121,7 +121,7 @@ ptvr_cli_info(hostile_sanitize_counts
   ${H}/quirks.off --sanitize)
 # An interrupted render leaves no partial file and no temporary (SIGINT, then SIGTERM).
 add_test(NAME cli.render.interrupted_leaves_no_file COMMAND bash
-  "${PROJECT_SOURCE_DIR}/tests/io/interrupted_render.sh" ${PTVR_EXE}
+  "${CMAKE_CURRENT_SOURCE_DIR}/interrupted_render.sh" ${PTVR_EXE}
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" "${PTVR_TEST_OUTPUT}/interrupted")
 set_tests_properties(cli.render.interrupted_leaves_no_file PROPERTIES LABELS cpu TIMEOUT 60)
 # Without --array, render reads only the mapped array (issue 10): a garbage second array

@@ -7,3 +7,5 @@ ptvr_add_test(ptvr_core_iso_surface_test LABELS cpu SOURCES IsoSurfaceTest.cpp L
 ptvr_add_test(ptvr_core_vertex_gradients_test LABELS cpu SOURCES VertexGradientsTest.cpp
   LIBS ptvr_core)
 ptvr_add_test(ptvr_core_hash_test LABELS cpu SOURCES HashTest.cpp LIBS ptvr_core)
+# core/TempFileGuard.h: a signal removes an output's temporary (death tests).
+ptvr_add_test(ptvr_core_temp_file_guard_test LABELS cpu SOURCES TempFileGuardTest.cpp LIBS ptvr_core)

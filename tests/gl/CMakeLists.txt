@@ -2,6 +2,8 @@
 # (egl, osmesa); the others are pure CPU.
 ptvr_add_test(gl_requirements_test LABELS cpu SOURCES RequirementsTest.cpp ShaderSourceTest.cpp
   BindingsTest.cpp LIBS ptvr_gl ptvr_shaders)
+# gl/BufferLimits.h is GL-free (the check, not the query), so its test needs no context.
+ptvr_add_test(ptvr_buffer_limits_test LABELS cpu SOURCES BufferLimitsTest.cpp LIBS ptvr_core)
 ptvr_add_test(gl_context_test LABELS gl SOURCES ContextGLTest.cpp LIBS ptvr_gl)
 ptvr_add_test(gl_program_test LABELS gl SOURCES ProgramGLTest.cpp BindingsGLTest.cpp LIBS ptvr_gl)
 ptvr_add_test(gl_framebuffer_test LABELS gl SOURCES FloatFramebufferGLTest.cpp LIBS ptvr_gl)

@@ -1,10 +1,8 @@
 # Mesh readers and writer: the shared real meshes, hand-made bad files, round trips.
 ptvr_add_test(ptvr_io_test LABELS cpu
-  SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp TempFileGuardTest.cpp
+  SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp
     FirstArrayTest.cpp FirstArrayExodusTest.cpp
   LIBS ptvr_io VTK::exodusII)
-# gl/BufferLimits.h is GL-free (the check, not the query), so its test needs no context.
-ptvr_add_test(ptvr_buffer_limits_test LABELS cpu SOURCES BufferLimitsTest.cpp LIBS ptvr_core)
 # ParaView preset JSON and the shipped presets (io/TransferFunctionFile.h).
 ptvr_add_test(ptvr_io_transfer_function_test LABELS cpu SOURCES TransferFunctionFileTest.cpp
   LIBS ptvr_io)

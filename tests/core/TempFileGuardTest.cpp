@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "core/TempFileGuard.h"
-#include "TestFiles.h"
+#include "../common/Scratch.h"
 
 namespace ptvr {
 namespace {
@@ -20,7 +20,7 @@ void writeAndDie(const std::string& path, int sig) {
 
 TEST(TempFileGuardDeathTest, SignalRemovesTheTemporary) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  const auto dir = test::scratchDir();
+  const auto dir = test::scratchDirFor("core");
   for (int sig : {SIGINT, SIGTERM}) {
     const std::string path = (dir / ("out.png.tmp-" + std::to_string(sig) + ".png")).string();
     EXPECT_EXIT(writeAndDie(path, sig), ::testing::KilledBySignal(sig), "");
@@ -29,7 +29,7 @@ TEST(TempFileGuardDeathTest, SignalRemovesTheTemporary) {
 }
 
 TEST(TempFileGuardTest, EndedGuardLeavesFilesAlone) {
-  const auto dir = test::scratchDir();
+  const auto dir = test::scratchDirFor("core");
   const std::string path = (dir / "kept.txt").string();
   { const TempFileGuard guard(path); }
   std::ofstream(path) << "kept";
