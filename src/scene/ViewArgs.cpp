@@ -10,6 +10,7 @@
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 #include "scene/OptionParse.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::scene {
 

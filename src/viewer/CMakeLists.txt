@@ -18,5 +18,5 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(ptvr_viewer STATIC Viewer.cpp Panel.cpp ImagePresenter.cpp ContextSwitch.cpp)
 # ptvr_gl is public: ImagePresenter.h holds GL handles.
 target_link_libraries(ptvr_viewer PUBLIC ptvr_viewer_control ptvr_play ptvr_io ptvr_render ptvr_gl ptvr_core
-  PRIVATE ptvr_image ptvr_sort PkgConfig::GLFW PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS}
+  PRIVATE ptvr_scene ptvr_image ptvr_sort PkgConfig::GLFW PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS}
   ptvr_warnings)

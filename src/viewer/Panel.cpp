@@ -8,6 +8,7 @@
 #include "core/Error.h"
 #include "sort/Sorter.h"
 #include "viewer/Viewer.h"
+#include "io/TransferFunctionFile.h"
 
 namespace ptvr::viewer {
 
@@ -81,8 +82,8 @@ void Panel::drawRenderer(const ViewState& state, PanelRequests& out) {
 // The transfer function (preset, opacity scale, scalar range, array), the background and
 // the interactive scale.
 void Panel::drawTransferFunction(ViewState& state, const FrameScheduler& frames, PanelRequests& out) {
-  std::vector<std::string> presets = TransferFunction::presetNames();
-  if (!TransferFunction::isPresetName(state.tfName())) presets.insert(presets.begin(), state.tfName());
+  std::vector<std::string> presets = shippedPresetNames();
+  if (!isShippedPreset(state.tfName())) presets.insert(presets.begin(), state.tfName());
   std::string tf = state.tfName();
   if (combo("tf", tf, presets)) out.sets.emplace_back("tf", tf);
   float opacity = float(state.opacityScale());

@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/JoinNames.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::viewer {
 

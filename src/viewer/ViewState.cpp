@@ -6,6 +6,8 @@
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "viewer/CameraControl.h"
+#include "io/TransferFunctionFile.h"
+#include "scene/IsoOptionText.h"
 
 namespace ptvr::viewer {
 
@@ -43,7 +45,7 @@ Changes ViewState::applyTf() {
 }
 
 Changes ViewState::setTf(const std::string& nameOrFile) {
-  TransferFunction tf = TransferFunction::load(nameOrFile);  // Error names the preset
+  TransferFunction tf = loadTransferFunction(nameOrFile);  // Error names the preset
   if (tf.name.empty()) tf.name = nameOrFile;
   baseTf_ = std::move(tf);
   tfName_ = nameOrFile;

@@ -9,3 +9,5 @@ ptvr_add_test(ptvr_core_vertex_gradients_test LABELS cpu SOURCES VertexGradients
 ptvr_add_test(ptvr_core_hash_test LABELS cpu SOURCES HashTest.cpp LIBS ptvr_core)
 # The glob dialect of --array and --modes, checked against fnmatch().
 ptvr_add_test(ptvr_core_glob_test LABELS cpu SOURCES GlobTest.cpp LIBS ptvr_core)
+# core/TempFileGuard.h: a signal removes an output's temporary (death tests).
+ptvr_add_test(ptvr_core_temp_file_guard_test LABELS cpu SOURCES TempFileGuardTest.cpp LIBS ptvr_core)

@@ -7,11 +7,11 @@ ptvr_add_test(hapt_variant_test LABELS cpu SOURCES HaptVariantTest.cpp LIBS ptvr
 # renderer against analytic images; once per headless backend.
 ptvr_add_test(hapt_gl_test LABELS gl
   SOURCES HaptShaderGLTest.cpp HaptRendererGLTest.cpp
-  LIBS ptvr_hapt ptvr_hapt_math ptvr_integration ptvr_gl ptvr_sort ptvr_reference)
+  LIBS ptvr_hapt ptvr_hapt_math ptvr_integration ptvr_gl ptvr_sort ptvr_sort_gl ptvr_reference ptvr_io)
 if(PTVR_BUILD_BENCHMARKS)
   # Not a test: per-phase timings on a Kuhn-split grid (`ptvr_hapt_bench [n] [frames]`).
   add_executable(ptvr_hapt_bench HaptBench.cpp)
-  target_link_libraries(ptvr_hapt_bench PRIVATE ptvr_hapt ptvr_sort ptvr_warnings)
+  target_link_libraries(ptvr_hapt_bench PRIVATE ptvr_hapt ptvr_sort ptvr_sort_gl ptvr_warnings)
 endif()
 # Iso-surfaces in the HAPT renderer: shaders/iso_shade.glsl against core/IsoSurface.h,
 # and images of small meshes against a per-pixel composition (both interpolation modes).

@@ -3,3 +3,6 @@
 # created).
 ptvr_add_test(scene_view_args_test LABELS cpu SOURCES ViewArgsTest.cpp
   LIBS ptvr_cli_options ptvr_scene ptvr_builtin_renderers ptvr_sort)
+# The options layer (src/scene): option text into scene values, GL-free (label cpu).
+ptvr_add_test(ptvr_scene_iso_option_text_test LABELS cpu SOURCES IsoOptionTextTest.cpp
+  LIBS ptvr_scene)

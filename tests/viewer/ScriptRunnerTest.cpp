@@ -5,6 +5,7 @@
 #include "TestRenderers.h"
 #include "core/Error.h"
 #include "viewer/ScriptRunner.h"
+#include "io/TransferFunctionFile.h"
 
 using namespace ptvr;
 using namespace ptvr::viewer;
@@ -46,7 +47,7 @@ struct Session {
     ViewStart start;
     start.scene.mesh = &mesh;
     start.scene.camera = Camera::reset(mesh.bounds());
-    start.scene.tf = TransferFunction::load("default");
+    start.scene.tf = loadTransferFunction("default");
     start.defaultCamera = start.scene.camera;
     start.renderer = "gpu";
     return ViewState(start, ViewChoices{&renderers, {"radix"}});

@@ -7,6 +7,7 @@
 #include "core/Error.h"
 #include "TestRenderers.h"
 #include "viewer/ViewState.h"
+#include "io/TransferFunctionFile.h"
 
 using namespace ptvr;
 using namespace ptvr::viewer;
@@ -30,7 +31,7 @@ struct Fixture {
     ViewStart start;
     start.scene.mesh = &mesh;
     start.scene.camera = Camera::reset(mesh.bounds());
-    start.scene.tf = TransferFunction::load("default");
+    start.scene.tf = loadTransferFunction("default");
     start.scene.tf.rescale(0, 1);
     start.defaultCamera = start.scene.camera;
     start.renderer = "gpu";
