@@ -17,3 +17,7 @@ target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_hapt_math PRIVATE ptvr_g
 
 # Frustum culling of cell blocks (GL-free; wired into HaptRenderer per view).
 target_sources(ptvr_hapt_math PRIVATE FrustumCulling.cpp)
+
+# The parameters "hapt" takes (interp, integrate, cull): the declaration and its parse
+# into HaptConfig, side by side (renderers/Builtin.cpp registers them).
+target_sources(ptvr_hapt PRIVATE HaptParams.cpp)

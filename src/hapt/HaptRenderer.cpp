@@ -654,31 +654,4 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   return image;
 }
 
-std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options) {
-  HaptConfig config;
-  config.backend = options.backend;
-  if (!options.sorter.empty()) config.sorter = options.sorter;
-  for (const auto& [key, value] : options.params) {
-    if (key == "interp") {
-      if (value == "exact") config.interpolation = HaptInterpolation::Exact;
-      else if (value == "hapt") config.interpolation = HaptInterpolation::Hapt;
-      else throw Error("--interp: unknown interpolation '" + value + "'; valid: exact, hapt");
-    } else if (key == "integrate") {
-      if (value == "ppi") config.integration = HaptIntegration::Ppi;
-      else if (value == "table") config.integration = HaptIntegration::PsiTable;
-      else if (value == "linear") config.integration = HaptIntegration::Linear;
-      else if (value == "preint") config.integration = HaptIntegration::Preint;
-      else throw Error("--integrate: unknown integration '" + value +
-                       "'; valid: ppi, table, preint, linear");
-    } else if (key == "cull") {
-      if (value == "on") config.cull = true;
-      else if (value == "off") config.cull = false;
-      else throw Error("--cull: unknown value '" + value + "'; valid: on, off");
-    } else {
-      throw Error("hapt renderer: unknown option '" + key + "'; valid: interp, integrate, cull");
-    }
-  }
-  return std::make_unique<HaptRenderer>(config);
-}
-
 }  // namespace ptvr

@@ -104,6 +104,4 @@ private:
   std::unique_ptr<Gpu> gpu_;
 };
 
-std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options);
-
 }  // namespace ptvr

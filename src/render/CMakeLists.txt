@@ -1,5 +1,5 @@
-# The renderer interface and registry.
-add_library(ptvr_render STATIC Renderer.cpp)
+# The renderer interface, the registry and the parameter declarations.
+add_library(ptvr_render STATIC Renderer.cpp RendererParams.cpp)
 target_include_directories(ptvr_render PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_render PUBLIC ptvr_core PRIVATE ptvr_warnings)
 

@@ -11,18 +11,27 @@ RendererRegistry& RendererRegistry::instance() {
 }
 
 void RendererRegistry::add(const std::string& name, std::string description, Factory factory,
-                           std::string defaultSorter, std::vector<RendererParam> params) {
+                           std::string defaultSorter, RendererParams params) {
+  checkDeclaration(name, params);
   entries_[name] =
       Entry{std::move(description), std::move(factory), std::move(defaultSorter), std::move(params)};
 }
 
-std::unique_ptr<Renderer> RendererRegistry::create(const std::string& name,
-                                                   const RendererOptions& options) const {
+const RendererRegistry::Entry& RendererRegistry::entry(const std::string& name) const {
   auto it = entries_.find(name);
   if (it == entries_.end()) {
     throw Error("--renderer: unknown renderer '" + name + "'; valid: " + joinNames(names()));
   }
-  return it->second.factory(options);
+  return it->second;
+}
+
+std::unique_ptr<Renderer> RendererRegistry::create(const std::string& name,
+                                                   const RendererOptions& options) const {
+  const Entry& e = entry(name);
+  // Here rather than in each factory, so that no renderer can drop a parameter it was
+  // given without a word.
+  checkParams(name, e.params, options.params);
+  return e.factory(options);
 }
 
 std::vector<std::string> RendererRegistry::names() const {

@@ -9,6 +9,7 @@
 
 #include "core/Image.h"
 #include "render/FrameStats.h"
+#include "render/RendererParams.h"
 #include "render/Scene.h"
 
 namespace ptvr {
@@ -20,9 +21,11 @@ struct RendererOptions {
   std::string sorter;           // empty = the renderer's default
   int threads = 0;              // 0 = OpenMP default
   bool progress = false;        // a progress bar on stderr for long renders
-  // Renderer-specific modes by name (e.g. "interp" -> "exact"); a renderer rejects keys
-  // and values it does not know with an Error that lists the valid ones.
-  std::map<std::string, std::string> params;
+  // Renderer-specific modes by name (e.g. "interp" -> "exact"), as the renderer declared
+  // them (render/RendererParams.h); RendererRegistry::create() rejects keys and values
+  // not declared with an Error that lists the valid ones. A key not given takes its
+  // declared default.
+  ParamValues params;
 };
 
 class Renderer {
@@ -31,15 +34,6 @@ public:
   virtual std::string name() const = 0;
   // Renders the scene; fills `stats` with per-phase times and counters.
   virtual ImageRGBA render(const Scene& scene, FrameStats& stats) = 0;
-};
-
-// One mode axis a renderer offers through RendererOptions::params (values[0] = default).
-// `ptvr bench` enumerates every value of every axis, so new modes join it by being
-// declared here at registration.
-struct RendererParam {
-  std::string key;
-  std::vector<std::string> values;
-  std::string description;
 };
 
 class RendererRegistry {
@@ -51,14 +45,22 @@ public:
     // The sorter used when RendererOptions::sorter is empty; empty when the renderer
     // takes no sorter (any registered sorter name is accepted otherwise).
     std::string defaultSorter;
-    std::vector<RendererParam> params;
+    // The parameters it takes through RendererOptions::params (its mode axes: CLI
+    // options, bench axes, viewer combos are made from these).
+    RendererParams params;
     bool usesSorter() const { return !defaultSorter.empty(); }
   };
   static RendererRegistry& instance();
+  // Throws Error when `params` is not a usable declaration (checkDeclaration).
   void add(const std::string& name, std::string description, Factory factory,
-           std::string defaultSorter = {}, std::vector<RendererParam> params = {});
-  // Throws Error listing the valid names when `name` is unknown.
+           std::string defaultSorter = {}, RendererParams params = {});
+  // Throws Error listing the valid names when `name` is unknown, and (checkParams) when
+  // options.params holds a key or value the renderer did not declare.
   std::unique_ptr<Renderer> create(const std::string& name, const RendererOptions& options) const;
+  // The entry and the declared parameters of `name`; throw Error listing the valid names
+  // when `name` is unknown.
+  const Entry& entry(const std::string& name) const;
+  const RendererParams& params(const std::string& name) const { return entry(name).params; }
   std::vector<std::string> names() const;
   const std::map<std::string, Entry>& entries() const { return entries_; }
 

@@ -28,3 +28,6 @@ ptvr_add_test(hapt_iso_gl_test LABELS gl
 
 ptvr_add_test(hapt_frustum_test LABELS cpu SOURCES FrustumCullingTest.cpp LIBS ptvr_hapt_math)
 target_include_directories(hapt_frustum_test PRIVATE "${PROJECT_SOURCE_DIR}")
+
+# The parameters of "hapt" (declaration, defaults, parse into HaptConfig): no context.
+ptvr_add_test(hapt_params_test LABELS cpu SOURCES HaptParamsTest.cpp LIBS ptvr_hapt)

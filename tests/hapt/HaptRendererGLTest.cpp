@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gl/Context.h"
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "../common/StatsChecks.h"
 #include "../common/TestScene.h"

@@ -1,0 +1,107 @@
+#include "hapt/HaptParams.h"
+
+#include <functional>
+#include <span>
+#include <string_view>
+
+namespace ptvr {
+
+namespace {
+
+template <class T>
+struct Choice {
+  std::string_view name;
+  T value;
+};
+
+// The values of each parameter and what they set; the order is the one --help and the
+// bench list.
+constexpr Choice<HaptInterpolation> kInterp[] = {
+    {"exact", HaptInterpolation::Exact},
+    {"hapt", HaptInterpolation::Hapt},
+};
+constexpr Choice<HaptIntegration> kIntegrate[] = {
+    {"ppi", HaptIntegration::Ppi},
+    {"table", HaptIntegration::PsiTable},
+    {"preint", HaptIntegration::Preint},
+    {"linear", HaptIntegration::Linear},
+};
+constexpr Choice<bool> kCull[] = {
+    {"on", true},
+    {"off", false},
+};
+
+// One declared parameter and where its value lands in HaptConfig.
+struct Param {
+  RendererParam declared;
+  std::function<void(HaptConfig&, const std::string&)> apply;
+};
+
+template <class T, std::size_t N>
+Param choice(std::string key, std::string description, const Choice<T> (&table)[N],
+             T HaptConfig::*field) {
+  RendererParam d{std::move(key), {}, {}, std::move(description)};
+  // The default is HaptConfig's initializer, so it is stated once; one missing from the
+  // table leaves defaultValue empty, which checkDeclaration refuses at registration.
+  const T byDefault = HaptConfig{}.*field;
+  for (const auto& c : table) {
+    d.values.emplace_back(c.name);
+    if (c.value == byDefault) d.defaultValue = c.name;
+  }
+  const std::span<const Choice<T>> choices(table);
+  return {std::move(d), [choices, field](HaptConfig& config, const std::string& value) {
+            for (const auto& c : choices)
+              if (c.name == value) config.*field = c.value;
+          }};
+}
+
+const std::vector<Param>& params() {
+  static const std::vector<Param> all = {
+      choice("interp",
+             "how the thick vertex's values reach each fragment: exact (a per-pixel ray "
+             "through the tetrahedron) or hapt (interpolated in screen space as HAPT does)",
+             kInterp, &HaptConfig::interpolation),
+      choice("integrate",
+             "segment integration: ppi (partial pre-integration, Psi evaluated in the "
+             "shader), table (Psi from a 512x512 table), preint (the classic pre-integration "
+             "table over front scalar, back scalar and length, rebuilt when the transfer "
+             "function changes), linear (average tau)",
+             kIntegrate, &HaptConfig::integration),
+      choice("cull",
+             "on leaves out, before sorting and drawing, cells whose scalar range has zero "
+             "opacity under the transfer function (and holds no iso-value) and blocks of "
+             "cells outside the view frustum; off draws all",
+             kCull, &HaptConfig::cull),
+  };
+  return all;
+}
+
+}  // namespace
+
+const RendererParams& haptParams() {
+  static const RendererParams declared = [] {
+    RendererParams out;
+    for (const auto& p : params()) out.push_back(p.declared);
+    return out;
+  }();
+  return declared;
+}
+
+HaptConfig haptConfig(const RendererOptions& options) {
+  // Also checked by RendererRegistry::create(); here too, for callers that make the
+  // renderer directly.
+  checkParams("hapt", haptParams(), options.params);
+  HaptConfig config;
+  config.backend = options.backend;
+  if (!options.sorter.empty()) config.sorter = options.sorter;
+  for (const auto& p : params())
+    if (const auto it = options.params.find(p.declared.key); it != options.params.end())
+      p.apply(config, it->second);
+  return config;
+}
+
+std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options) {
+  return std::make_unique<HaptRenderer>(haptConfig(options));
+}
+
+}  // namespace ptvr
