@@ -1,6 +1,6 @@
 # One library per stage of the pipeline: mesh files -> TetMesh -> sorter -> projection
 # -> integration -> image. Each directory owns its CMakeLists.txt.
-foreach(dir core io gl image reference hapt render scene play bench viewer)
+foreach(dir core io gl image render reference hapt renderers scene play bench viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

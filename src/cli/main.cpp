@@ -6,7 +6,7 @@
 
 #include "cli/Commands.h"
 #include "core/Error.h"
-#include "render/Renderer.h"
+#include "renderers/Builtin.h"
 
 int main(int argc, char** argv) {
   ptvr::registerBuiltinRenderers();

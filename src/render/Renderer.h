@@ -68,8 +68,4 @@ private:
   std::map<std::string, Entry> entries_;
 };
 
-// Registers every renderer built into ptvr (explicit, so static-library linking cannot
-// silently drop a registration).
-void registerBuiltinRenderers();
-
 }  // namespace ptvr

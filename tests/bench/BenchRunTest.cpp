@@ -15,6 +15,7 @@
 #include "io/MeshWriter.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
+#include "renderers/Builtin.h"
 
 using namespace ptvr;
 using namespace ptvr::bench;

@@ -5,6 +5,7 @@
 #include "bench/Modes.h"
 #include "core/Error.h"
 #include "render/Renderer.h"
+#include "renderers/Builtin.h"
 #include "sort/Sorter.h"
 
 using namespace ptvr;

@@ -16,6 +16,7 @@
 #include "play/Prefetcher.h"
 #include "play/RangeScan.h"
 #include "render/Renderer.h"
+#include "renderers/Builtin.h"
 #include "SeriesFiles.h"
 
 #ifndef PTVR_PLAY_RENDERER

@@ -1,7 +1,8 @@
-#include "render/Renderer.h"
+#include "renderers/Builtin.h"
 
 #include "hapt/HaptParams.h"
 #include "reference/ReferenceRenderer.h"
+#include "render/Renderer.h"
 
 namespace ptvr {
 
