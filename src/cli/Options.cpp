@@ -1,10 +1,57 @@
 #include "cli/Options.h"
 
+#include <algorithm>
+
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "sort/Sorter.h"
 
 namespace ptvr::cli {
+
+namespace {
+
+// One `--KEY` option per parameter any registered renderer declares (a key two renderers
+// share is one option whose help gives both), filled into view.rendererParams only when
+// given. The value is checked against the chosen renderer's declaration when the renderer
+// is made (RendererRegistry::create), which names the valid ones.
+void addRendererParamOptions(CLI::App& app, scene::ViewOptions& view, const char* group) {
+  struct Option {
+    std::string key;
+    std::vector<std::pair<std::string, const RendererParam*>> declared;  // renderer, its declaration
+  };
+  std::vector<Option> options;  // in declaration order, renderers by name
+  for (const auto& [renderer, entry] : RendererRegistry::instance().entries())
+    for (const RendererParam& p : entry.params) {
+      auto it = std::find_if(options.begin(), options.end(), [&](const Option& o) { return o.key == p.key; });
+      if (it == options.end()) it = options.insert(options.end(), Option{p.key, {}});
+      it->declared.emplace_back(renderer, &p);
+    }
+  for (const Option& o : options) {
+    const std::string name = "--" + o.key;
+    if (app.get_option_no_throw(name))
+      throw Error("addViewOptions: a renderer declares the parameter '" + o.key + "', but " + name +
+                  " is already an option of `" + app.get_name() + "`");
+    // The value list is the option's type name; a key that renderers share lists each
+    // renderer's values too, as they may differ.
+    std::string help;
+    std::vector<std::string> values;
+    for (const auto& [renderer, p] : o.declared) {
+      if (!help.empty()) help += "; ";
+      help += renderer;
+      if (o.declared.size() > 1) help += " (" + joinNames(p->values, "|") + ")";
+      help += ": " + p->description + " (default " + p->defaultValue + ")";
+      for (const auto& v : p->values)
+        if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+    }
+    app.add_option_function<std::string>(
+           name, [&view, key = o.key](const std::string& value) { view.rendererParams[key] = value; },
+           help)
+        ->type_name(joinNames(values, "|"))
+        ->group(group);
+  }
+}
+
+}  // namespace
 
 void addMeshOptions(CLI::App& app, scene::MeshOptions& mesh) {
   app.add_option("mesh", mesh.path,
@@ -93,24 +140,11 @@ void addViewOptions(CLI::App& app, scene::ViewOptions& view) {
                  "Visibility sorter for renderers that draw in order: " + joinNames(sorterNames()) +
                      " (default: " + (defaults.empty() ? "none" : joinNames(defaults)) + ")")
       ->group(out);
-  app.add_option("--interp", view.interp,
-                 "hapt: how the thick vertex's values reach each fragment: exact (per-pixel "
-                 "ray through the tetrahedron, default) or hapt (interpolated as HAPT does)")
-      ->group(out);
-  app.add_option("--integrate", view.integrate,
-                 "hapt: segment integration: ppi (partial pre-integration, Psi evaluated in "
-                 "the shader, default), table (Psi from a 512x512 table), preint (classic "
-                 "pre-integration table over front scalar, back scalar and length, rebuilt "
-                 "when the transfer function changes), linear (average tau)")
-      ->group(out);
-  app.add_option("--cull", view.cull,
-                 "hapt: on (default) leaves out, before sorting and drawing, cells whose "
-                 "scalar range has zero opacity under the transfer function (and holds no "
-                 "iso-value) and blocks of cells outside the view frustum; off draws all")
-      ->group(out);
   app.add_option("--threads", view.rendererOptions.threads, "CPU threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber)->group(out);
   app.add_flag("--stats", view.stats, "Print what the frame did (phases, counters)")->group(out);
+  // Last, so that a parameter named like a shared option is caught.
+  addRendererParamOptions(app, view, out);
 }
 
 }  // namespace ptvr::cli

@@ -11,6 +11,8 @@
 #include "cli/Options.h"
 #include "core/Error.h"
 #include "io/Series.h"
+#include "core/JoinNames.h"
+#include "viewer/Script.h"
 #include "viewer/Viewer.h"
 
 namespace ptvr::cli {
@@ -85,7 +87,7 @@ Run addViewCommand(CLI::App& app) {
   const char* vg = "Viewer";
   cmd->add_option("--script", o->script,
                   "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, "
-                  "set tf|sorter|renderer|interp|integrate|opacity|moving|iso|light|volume|loop VALUE, "
+                  "set " + joinNames(viewer::scriptSetKeys(), "|") + " VALUE, "
                   "step K, play N (a series), wait-frames N, "
                   "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);

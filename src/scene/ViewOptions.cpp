@@ -17,10 +17,7 @@ std::string defaultRenderer() {
 
 RendererOptions makeRendererOptions(const ViewOptions& view) {
   RendererOptions ro = view.rendererOptions;
-  for (const auto& [key, value] : {std::pair{"interp", &view.interp},
-                                   std::pair{"integrate", &view.integrate},
-                                   std::pair{"cull", &view.cull}})
-    if (!value->empty()) ro.params[key] = *value;
+  for (const auto& [key, value] : view.rendererParams) ro.params[key] = value;
   return ro;
 }
 

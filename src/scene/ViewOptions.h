@@ -53,7 +53,9 @@ struct ViewOptions {
   std::string size = "512,512";
   std::string renderer;  // filled with the default in addViewOptions
   RendererOptions rendererOptions;
-  std::string interp, integrate, cull;  // renderer modes, passed as RendererOptions::params
+  // Renderer parameters given (`--interp exact`: "interp" -> "exact"), only those given;
+  // the keys are those the renderers declare (render/RendererParams.h).
+  ParamValues rendererParams;
   std::string background = "0,0,0";
   bool stats = false;
 };
@@ -72,7 +74,7 @@ SeriesOptions seriesOptions(const MeshOptions& mesh);
 void checkTfRange(const std::string& tfRange, const TfOptions& tf);
 // Builds the scene for `mesh` from the options; throws Error naming the option at fault.
 Scene makeScene(const TetMesh& mesh, const ViewOptions& view);
-// The renderer options the command line asked for, with --interp/--integrate/--cull as
+// The renderer options the command line asked for, with rendererParams as
 // RendererOptions::params (only those given: the renderer's defaults stand otherwise).
 RendererOptions makeRendererOptions(const ViewOptions& view);
 

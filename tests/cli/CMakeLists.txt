@@ -24,6 +24,16 @@ ptvr_cli_error(bad_vector "--camera-position: '1,2' has 2 numbers, expected 3"
 ptvr_cli_error(bad_image_extension "valid: .png, .exr"
   render meshes/post.vtk --renderer reference --size 8,8 -o ${PTVR_TEST_OUTPUT}/x.jpg)
 ptvr_cli_error(unknown_tf "--tf: .*'no-such-preset' is neither a shipped preset" render meshes/post.vtk --tf no-such-preset -o ${PTVR_TEST_OUTPUT}/x.png)
+# Renderer parameters (issue #15): one option per declared parameter, checked against the
+# chosen renderer's declaration; the help shows each one's values and default.
+ptvr_cli_error(unknown_param_value "--cull: unknown value 'maybe'; valid: on, off \\(renderer 'hapt'\\)"
+  render meshes/post.vtk --cull maybe -o ${PTVR_TEST_OUTPUT}/x.png)
+ptvr_cli_error(param_of_another_renderer
+  "--interp: renderer 'reference' has no parameter 'interp'; valid: none"
+  render meshes/post.vtk --renderer reference --interp hapt -o ${PTVR_TEST_OUTPUT}/x.png)
+add_test(NAME cli.render.help_lists_params COMMAND ptvr render --help)
+set_tests_properties(cli.render.help_lists_params PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
+  "--interp exact\\|hapt[\n ]+hapt: how the thick vertex[^\n]*\\(default exact\\)\n.*--integrate ppi\\|table\\|preint\\|linear[\n ]+hapt: segment integration[^\n]*\\(default ppi\\)\n.*--cull on\\|off[\n ]+hapt: on leaves out[^\n]*\\(default on\\)\n")
 ptvr_cli_error(convert_needs_vtu "must end in .vtu" convert meshes/post.vtk ${PTVR_TEST_OUTPUT}/x.vtk)
 
 # `ptvr info` prints the right counts for every mesh in the shared folder.
