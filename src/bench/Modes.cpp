@@ -28,9 +28,7 @@ RendererModes rendererModes(const std::string& renderer) {
   const auto& entries = RendererRegistry::instance().entries();
   const auto it = entries.find(renderer);
   if (it == entries.end()) return {false, {}};
-  RendererModes modes{it->second.usesSorter(), {}};
-  for (const auto& p : it->second.params) modes.params.push_back({p.key, p.values});
-  return modes;
+  return {it->second.usesSorter(), it->second.params};
 }
 
 std::vector<BenchMode> benchModes(const std::string& renderer, const RendererOptions& base) {

@@ -2,9 +2,8 @@
 // The modes `ptvr bench` measures: every registered renderer (but "reference", which is
 // what the others are measured against) × every sorter it can use × every value of each
 // renderer-specific parameter (RendererOptions::params). New sorters join from the sorter
-// registry and new renderers from the renderer registry without changes here; a
-// renderer's own parameters come from the table in Modes.cpp until the renderer registry
-// can list them itself.
+// registry, new renderers and their parameters from the renderer registry (what each
+// renderer declared, render/RendererParams.h), without changes here.
 #include <string>
 #include <vector>
 
@@ -18,16 +17,10 @@ struct BenchMode {
   RendererOptions options;
 };
 
-// One renderer-specific parameter and its values (the first is the renderer's default).
-struct ModeParam {
-  std::string key;
-  std::vector<std::string> values;
-};
-
-// What a renderer offers to the bench.
+// What a renderer offers to the bench: its sorter axis and its declared parameters.
 struct RendererModes {
   bool usesSorter = false;
-  std::vector<ModeParam> params;
+  RendererParams params;
 };
 RendererModes rendererModes(const std::string& renderer);
 
