@@ -63,10 +63,10 @@ void printRow(std::ostream& os, const ModeResult& r) {
     os << buf;
     return;
   }
-  double violations = counter(r.counters, "visibility violations");
-  if (violations < 0) violations = r.benchViolations;
+  // The bench's own count (ModeResult::benchViolations), the one source of this column;
+  // no renderer counts violations (it would cost a check per frame).
   char viol[32] = "-";
-  if (violations >= 0) std::snprintf(viol, sizeof viol, "%.0f", violations);
+  if (r.benchViolations >= 0) std::snprintf(viol, sizeof viol, "%.0f", r.benchViolations);
   if (r.isReference && r.timedFrames == 0) {
     std::snprintf(buf, sizeof buf, "  %-42s %10.1f  (from the cache: its time when made)\n",
                   "= reference", r.warmupSeconds * 1e3);

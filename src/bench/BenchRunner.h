@@ -58,7 +58,8 @@ struct ModeResult {
   ImageDiff error;  // last frame against the reference
   std::vector<std::pair<std::string, double>> counters;  // of the last frame
   // Violations of the sorter's order for this view, counted by the bench itself
-  // (countVisibilityViolations), -1 when the mode has no sorter.
+  // (countSorterViolations, one extra sort outside the timings), -1 when the mode has no
+  // sorter or a GL one. The table's "viol." column, the CSV and the JSON all print this.
   double benchViolations = -1;
   double peakRssMiB = 0;  // process peak resident set after the mode ran
   // FNV-1a of the last frame's pixels, and the earlier mode of this scene whose last

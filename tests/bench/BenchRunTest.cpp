@@ -16,6 +16,8 @@
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 #include "renderers/Builtin.h"
+#include "scene/ViewOptions.h"
+#include "sort/Sorter.h"
 
 using namespace ptvr;
 using namespace ptvr::bench;
@@ -227,4 +229,84 @@ TEST(BenchRunTest, IsoAndPlaybackScenes) {
   BenchReport still = report;
   still.scenes.resize(2);
   EXPECT_EQ(resultsCsv(still).find("play_"), std::string::npos);
+}
+
+namespace {
+
+// The name the table's "viol." column used to read from a renderer's counters, though no
+// renderer sets it. A renderer that did (or a typo that matched) must not change the column.
+constexpr const char* kOldViolationCounter = "visibility violations";
+
+// A CPU renderer that draws in a sorter's order (so the bench counts that order's
+// violations) and reports a made-up violation count of its own.
+class SortedStubRenderer : public Renderer {
+public:
+  std::string name() const override { return "sorted-stub"; }
+  ImageRGBA render(const Scene& scene, FrameStats& stats) override {
+    stats.addPhase("draw", 1e-6);
+    stats.setCounter(kOldViolationCounter, 12345);
+    return ImageRGBA(scene.width, scene.height);
+  }
+};
+
+// The whitespace-separated fields of the table line that starts with `mode`.
+std::vector<std::string> tableRow(const std::string& table, const std::string& mode) {
+  std::istringstream lines(table);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream in(line);
+    std::vector<std::string> fields;
+    for (std::string f; in >> f;) fields.push_back(f);
+    if (!fields.empty() && fields[0] == mode) return fields;
+  }
+  return {};
+}
+
+}  // namespace
+
+// Issue #15: the "viol." column shows the bench's own count of the sorter's violations
+// (ModeResult::benchViolations), the same number the CSV and JSON carry, and nothing a
+// renderer reports. For a key sorter (radix) that count is that of countSorterViolations
+// in the scene's view.
+TEST(BenchRunTest, ViolationColumnIsTheBenchsCountForTheSorter) {
+  registerReference();
+  RendererRegistry::instance().add(
+      "sorted-stub", "test: black image in a sorter's order",
+      [](const RendererOptions&) { return std::make_unique<SortedStubRenderer>(); }, "radix");
+  const fs::path dir = freshDir("bench-run-violations");
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [16, 16]}, "scenes": [
+      {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "azimuth": 30,
+       "elevation": 20}]})";
+  const auto scenes = readSceneFile(sceneFile.string(), "");
+  ASSERT_EQ(scenes.size(), 1u);
+
+  BenchMode mode{"sorted-stub/radix", "sorted-stub", {}};
+  mode.options.sorter = "radix";
+  BenchConfig config;
+  config.frames = 1;
+  config.outDir = (dir / "out").string();
+  config.referenceOptions.threads = 2;
+  std::ostringstream table, progress;
+  const BenchReport report = runBench(scenes, {mode}, config, table, progress);
+  ASSERT_EQ(report.scenes.size(), 1u) << progress.str();
+  ASSERT_EQ(report.scenes[0].modes.size(), 2u);
+  const ModeResult& r = report.scenes[0].modes[1];
+  ASSERT_EQ(r.status, "ok");
+
+  const TetMesh mesh = scene::loadMesh(scenes[0].view.mesh, scene::ArraysNeeded::Mapped);
+  const Scene scene = scene::makeScene(mesh, scenes[0].view);
+  const auto expected = countSorterViolations("radix", mesh, sortViewFrom(scene.camera));
+  ASSERT_TRUE(expected.has_value());
+  EXPECT_EQ(r.benchViolations, double(expected->faces));
+
+  // mode, median, min, max, warm-up, rmse, psnr, max abs, >1/255, viol., drawn, rss
+  const auto row = tableRow(table.str(), mode.name);
+  ASSERT_EQ(row.size(), 12u) << table.str();
+  EXPECT_EQ(row[9], std::to_string(expected->faces)) << table.str();
+  EXPECT_EQ(row[10], "-") << "the stub reports no cells drawn";
+  // The reference row draws in no sorter's order.
+  const auto ref = tableRow(table.str(), "=");
+  ASSERT_EQ(ref.size(), 13u) << table.str();  // "= reference" is two fields
+  EXPECT_EQ(ref[10], "-");
 }
