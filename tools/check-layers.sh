@@ -47,17 +47,13 @@ LAYERS=(
   "render"
   "stages scene"
   "reference hapt"
-  "render/builtin"
+  "renderers"
   "play"
   "bench viewer"
   "cli"
 )
-# Files whose module is not their folder's. src/render/Builtin.cpp registers every
-# renderer (ptvr_builtin_renderers, a target of its own above the renderers): it lives in
-# src/render, but it is no part of the renderer interface.
-FILE_MODULES=(
-  "src/render/Builtin.cpp render/builtin"
-)
+# Files whose module is not their folder's (none today; "path module" per line).
+FILE_MODULES=()
 GL_MODULES="gl sort/gl"
 GL_FREE="core io image culling integration sort render scene reference play bench"
 GL_HEADERS='<(GL|EGL|GLES[0-9]*|GLFW|KHR)/|<(GL/)?osmesa\.h>'

@@ -13,3 +13,7 @@ add_library(ptvr_hapt STATIC HaptRenderer.cpp HaptVariant.cpp HaptDraw.cpp)
 target_include_directories(ptvr_hapt PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_stages ptvr_hapt_math PRIVATE ptvr_gl
   ptvr_sort ptvr_warnings)
+
+# The parameters "hapt" takes (interp, integrate, cull): the declaration and its parse
+# into HaptConfig, side by side (renderers/Builtin.cpp registers them).
+target_sources(ptvr_hapt PRIVATE HaptParams.cpp)

@@ -106,7 +106,7 @@ std::string rendererText(const ViewArgs& v) {
     s += " --sorter " + shellQuote(ro.sorter);
   // Parameters another renderer declares were set for that one; this one ignores them.
   for (const RendererParam& p : entry.params)
-    if (const auto value = ro.params.find(p.key); value != ro.params.end() && value->second != p.values.at(0))
+    if (const auto value = ro.params.find(p.key); value != ro.params.end() && value->second != p.defaultValue)
       s += " --" + p.key + " " + shellQuote(value->second);
   if (ro.backend != RendererOptions{}.backend) s += " --backend " + shellQuote(ro.backend);
   if (ro.threads != 0) s += " --threads " + std::to_string(ro.threads);

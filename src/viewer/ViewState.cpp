@@ -198,7 +198,7 @@ std::string ViewState::sorter() const {
 
 std::string ViewState::param(const RendererParam& p) const {
   const auto it = rendererOptions_.params.find(p.key);
-  return it != rendererOptions_.params.end() ? it->second : p.values.at(0);
+  return it != rendererOptions_.params.end() ? it->second : p.defaultValue;
 }
 
 RendererOptions ViewState::rendererOptionsToCreate() const {

@@ -18,3 +18,6 @@ endif()
 ptvr_add_test(hapt_iso_gl_test LABELS gl
   SOURCES HaptIsoGLTest.cpp
   LIBS ptvr_hapt ptvr_gl ptvr_sort ptvr_core)
+
+# The parameters of "hapt" (declaration, defaults, parse into HaptConfig): no context.
+ptvr_add_test(hapt_params_test LABELS cpu SOURCES HaptParamsTest.cpp LIBS ptvr_hapt)

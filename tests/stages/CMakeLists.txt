@@ -8,7 +8,7 @@ ptvr_add_test(stages_test LABELS cpu
 ptvr_add_test(stages_gl_test LABELS gl
   SOURCES MeshUploadGLTest.cpp SceneUniformsGLTest.cpp OrderStageGLTest.cpp
     IntegrationTablesGLTest.cpp ProgramCacheGLTest.cpp PhaseGLTest.cpp
-  LIBS ptvr_stages ptvr_sort ptvr_gl)
+  LIBS ptvr_stages ptvr_sort ptvr_sort_gl ptvr_gl)
 # sort/testing/SyntheticMeshes.h (header-only) sits under the repository root.
 target_include_directories(stages_test PRIVATE "${PROJECT_SOURCE_DIR}")
 target_include_directories(stages_gl_test PRIVATE "${PROJECT_SOURCE_DIR}")

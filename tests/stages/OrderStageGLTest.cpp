@@ -14,10 +14,13 @@
 #include "core/Error.h"
 #include "render/Counters.h"
 #include "sort/Sorter.h"
+#include "sort/gl/GlSorters.h"
 #include "stages/OrderStage.h"
 
 namespace ptvr {
 namespace {
+
+const bool kGlSorters = (registerGlSorters(), true);  // "bitonic", as the front ends have it
 
 using OrderStageGLTest = BackendGLTest;
 using test::hasNote;

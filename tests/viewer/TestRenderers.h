@@ -9,8 +9,9 @@ inline RendererEntries testRenderers() {
   RendererEntries e;
   e["gpu"] = RendererRegistry::Entry{
       "a renderer with parameters", nullptr, "radix",
-      {{"interp", {"exact", "hapt"}, ""}, {"integrate", {"ppi", "table", "preint", "linear"}, ""},
-       {"cull", {"on", "off"}, ""}}};
+      {{"interp", {"exact", "hapt"}, "exact", ""},
+       {"integrate", {"ppi", "table", "preint", "linear"}, "ppi", ""},
+       {"cull", {"on", "off"}, "on", ""}}};
   e["cpu"] = RendererRegistry::Entry{"a renderer without any", nullptr, "", {}};
   return e;
 }
