@@ -13,6 +13,7 @@
 #include "scene/ViewArgs.h"
 #include "scene/ViewOptions.h"
 #include "sort/Sorter.h"
+#include "renderers/Builtin.h"
 
 using namespace ptvr;
 using namespace ptvr::scene;
