@@ -10,17 +10,11 @@
 #include <glm/geometric.hpp>
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 
 namespace ptvr {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 bool finite3(const glm::dvec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -276,11 +270,11 @@ TransferFunction::TransferFunction(std::vector<Node> nodes, double unitDistance)
     const std::string at = "TransferFunction: node " + std::to_string(i);
     if (!std::isfinite(n.x) || !finite3(n.rgb) || !std::isfinite(n.opacity))
       throw Error(at + " has a value that is not finite");
-    if (n.opacity < 0) throw Error(at + " has opacity " + num(n.opacity) + " (must be ≥ 0)");
+    if (n.opacity < 0) throw Error(at + " has opacity " + messageNumber(n.opacity) + " (must be ≥ 0)");
     for (int k = 0; k < 3; ++k)
       if (n.rgb[k] < 0 || n.rgb[k] > 1)
-        throw Error(at + " has colour (" + num(n.rgb.r) + ", " + num(n.rgb.g) + ", " +
-                    num(n.rgb.b) + ") outside [0,1]");
+        throw Error(at + " has colour (" + messageNumber(n.rgb.r) + ", " + messageNumber(n.rgb.g) + ", " +
+                    messageNumber(n.rgb.b) + ") outside [0,1]");
   }
   std::stable_sort(nodes_.begin(), nodes_.end(),
                    [](const Node& a, const Node& b) { return a.x < b.x; });
@@ -289,7 +283,7 @@ TransferFunction::TransferFunction(std::vector<Node> nodes, double unitDistance)
 
 void TransferFunction::setUnitDistance(double d) {
   if (!(d > 0) || !std::isfinite(d))
-    throw Error("TransferFunction: unit distance " + num(d) + " must be positive and finite");
+    throw Error("TransferFunction: unit distance " + messageNumber(d) + " must be positive and finite");
   unitDistance_ = d;
 }
 
@@ -298,7 +292,7 @@ double TransferFunction::hi() const { return nodes_.empty() ? 0.0 : nodes_.back(
 
 void TransferFunction::rescale(double newLo, double newHi) {
   if (!std::isfinite(newLo) || !std::isfinite(newHi) || newLo > newHi)
-    throw Error("TransferFunction::rescale: [" + num(newLo) + ", " + num(newHi) +
+    throw Error("TransferFunction::rescale: [" + messageNumber(newLo) + ", " + messageNumber(newHi) +
                 "] is not a finite range with lo ≤ hi");
   if (nodes_.empty()) return;
   const double oldLo = lo(), oldHi = hi();

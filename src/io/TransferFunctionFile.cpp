@@ -9,19 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 #include "core/JoinNames.h"
 #include "ptvr_presets.h"
 
 namespace ptvr {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 TransferFunction::ColorSpace parseColorSpace(const std::string& name, const std::string& where) {
   std::string s = name;
@@ -54,8 +48,8 @@ std::vector<double> numbers(const nlohmann::json& obj, const char* key, const st
   if (v.empty()) throw Error(where + ": " + key + " is empty");
   for (std::size_t i = 4; i < v.size(); i += 4)
     if (v[i] < v[i - 4])
-      throw Error(where + ": " + key + " node " + std::to_string(i / 4) + " has x = " + num(v[i]) +
-                  ", below the previous node's " + num(v[i - 4]) + " (x must not decrease)");
+      throw Error(where + ": " + key + " node " + std::to_string(i / 4) + " has x = " + messageNumber(v[i]) +
+                  ", below the previous node's " + messageNumber(v[i - 4]) + " (x must not decrease)");
   return v;
 }
 
@@ -111,7 +105,7 @@ TransferFunction parseParaViewPreset(const std::string& text, const std::string&
     for (int k = 0; k < 3; ++k)
       if (c[k] < 0 || c[k] > 1)
         throw Error(where + ": RGBPoints node " + std::to_string(i / 4) + " has colour (" +
-                    num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ") outside [0,1]");
+                    messageNumber(c.r) + ", " + messageNumber(c.g) + ", " + messageNumber(c.b) + ") outside [0,1]");
     colour.push_back({rgbPoints[i], c});
   }
   std::vector<double> points;
@@ -125,11 +119,11 @@ TransferFunction parseParaViewPreset(const std::string& text, const std::string&
   for (std::size_t i = 0; i < points.size(); i += 4) {
     const std::string node = "Points node " + std::to_string(i / 4);
     if (points[i + 1] < 0)
-      throw Error(where + ": " + node + " has opacity " + num(points[i + 1]) + " (must be ≥ 0)");
+      throw Error(where + ": " + node + " has opacity " + messageNumber(points[i + 1]) + " (must be ≥ 0)");
     if (points[i + 2] < 0 || points[i + 2] > 1)
-      throw Error(where + ": " + node + " has midpoint " + num(points[i + 2]) + " outside [0,1]");
+      throw Error(where + ": " + node + " has midpoint " + messageNumber(points[i + 2]) + " outside [0,1]");
     if (points[i + 3] < 0 || points[i + 3] > 1)
-      throw Error(where + ": " + node + " has sharpness " + num(points[i + 3]) + " outside [0,1]");
+      throw Error(where + ": " + node + " has sharpness " + messageNumber(points[i + 3]) + " outside [0,1]");
     opacity.push_back({points[i], points[i + 1], points[i + 2], points[i + 3]});
   }
 

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/Error.h"
+#include "scene/OptionParse.h"
 
 namespace ptvr {
 
@@ -30,15 +31,9 @@ std::string trim(const std::string& s) {
 }
 
 bool parseNumber(const std::string& text, double& out) {
-  const std::string t = trim(text);
-  if (t.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stod(t, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == t.size() && std::isfinite(out);
+  const std::optional<double> v = scene::finiteNumber(text);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 const std::pair<const char*, glm::dvec3> kNamedColors[] = {

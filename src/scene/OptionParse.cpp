@@ -1,5 +1,6 @@
 #include "scene/OptionParse.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -7,6 +8,23 @@
 #include "core/Error.h"
 
 namespace ptvr::scene {
+
+std::optional<double> finiteNumber(std::string_view text) {
+  std::size_t a = 0, b = text.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(text[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(text[b - 1]))) --b;
+  if (a == b) return std::nullopt;
+  const std::string t(text.substr(a, b - a));
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(t, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
 
 namespace {
 
@@ -16,18 +34,11 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
   std::string item;
   std::istringstream in(text);
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (item.empty() || used != item.size() || !std::isfinite(v))
+    const std::optional<double> v = finiteNumber(item);
+    if (!v)
       throw Error(option + ": '" + text + "' is not a list of " + std::to_string(count) +
                   " finite numbers separated by commas");
-    out.push_back(v);
+    out.push_back(*v);
   }
   if (out.size() != count)
     throw Error(option + ": '" + text + "' has " + std::to_string(out.size()) + " numbers, expected " +

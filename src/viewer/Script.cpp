@@ -7,6 +7,7 @@
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "scene/IsoOptionText.h"
+#include "scene/OptionParse.h"
 
 namespace ptvr::viewer {
 
@@ -21,16 +22,9 @@ std::vector<std::string> splitWords(const std::string& line) {
 }
 
 double number(const std::string& where, const std::string& verb, const std::string& word) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(word, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != word.size() || !std::isfinite(v))
-    throw Error(where + ": " + verb + ": '" + word + "' is not a finite number");
-  return v;
+  const std::optional<double> v = scene::finiteNumber(word);
+  if (!v) throw Error(where + ": " + verb + ": '" + word + "' is not a finite number");
+  return *v;
 }
 
 void expectArgs(const std::string& where, const std::vector<std::string>& w, std::size_t n,

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ErrorChecks.h"
 #include "core/Error.h"
 #include "core/TransferFunction.h"
 
@@ -18,17 +19,7 @@ using CS = TransferFunction::ColorSpace;
 
 namespace {
 
-// Expects an Error whose message contains every one of `parts`.
-template <class F>
-void expectError(F&& f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
-  }
-}
+using test::expectError;
 
 void expectRgb(const glm::dvec4& v, double r, double g, double b, double tol, double x) {
   EXPECT_NEAR(v.r, r, tol) << "x = " << x;

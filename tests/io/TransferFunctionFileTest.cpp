@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ErrorChecks.h"
 #include "core/Error.h"
 #include "core/TransferFunction.h"
 #include "io/TransferFunctionFile.h"
@@ -20,24 +21,14 @@ using CS = TransferFunction::ColorSpace;
 
 namespace {
 
+using test::expectError;
+
 std::string writeFile(const std::string& name, const std::string& text) {
   const std::filesystem::path dir = std::filesystem::path(PTVR_TEST_OUTPUT) / "transfer_function";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;
-}
-
-// Expects an Error whose message contains every one of `parts`.
-template <class F>
-void expectError(F&& f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
-  }
 }
 
 void expectRgb(const glm::dvec4& v, double r, double g, double b, double tol, double x) {
