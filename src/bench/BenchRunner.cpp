@@ -313,7 +313,7 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
     for (int k = 0; k < 7; ++k) *means[k] = r.phases[std::size_t(k)].seconds.sum / n;
     p.frame = r.total.sum / n;
     if (rendered.back()->scalarBytes > 0)
-      r.counters.push_back({"scalar bytes uploaded", rendered.back()->scalarBytes});
+      r.counters.push_back({counter::kScalarBytesUploaded, rendered.back()->scalarBytes});
 
     if (staticFrames > 0) {
       p.staticSeconds = player.staticFrameSeconds(staticFrames);

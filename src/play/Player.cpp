@@ -11,6 +11,7 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "play/Prefetcher.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 
@@ -163,7 +164,7 @@ void takePhases(const FrameStats& stats, FrameTimes& t, double& scalarBytes) {
     else t.other += s;
   }
   for (const auto& [name, v] : stats.counters)
-    if (name == "scalar bytes uploaded") scalarBytes = v;
+    if (name == counter::kScalarBytesUploaded) scalarBytes = v;
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "hapt/HaptRenderer.h"
 #include "../common/StatsChecks.h"
 #include "sort/testing/SyntheticMeshes.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 namespace {
@@ -350,12 +351,12 @@ TEST_P(HaptIsoGLTest, ValueOutsideTheRangeDrawsNothing) {
     withIso.isoSurfaces = {{5.0, {1, 0, 0}, 1.0}, {-5.0, {0, 1, 0}, 1.0}};
     FrameStats stats;
     const ImageRGBA iso = render(withIso, mode, &stats);
-    EXPECT_EQ(counter(stats, "iso surfaces"), 2.0);
+    EXPECT_EQ(counter(stats, counter::kIsoSurfaces), 2.0);
     EXPECT_EQ(plain.pixels, iso.pixels) << modeName(mode);
     // volume off: nothing at all, and every cell culled
     withIso.volume = false;
     const ImageRGBA none = render(withIso, mode, &stats);
-    EXPECT_EQ(counter(stats, "cells drawn"), 0.0);
+    EXPECT_EQ(counter(stats, counter::kCellsDrawn), 0.0);
     for (float v : none.pixels) ASSERT_EQ(v, 0.f);
   }
 }
@@ -409,10 +410,10 @@ TEST_P(HaptIsoGLTest, CullingFollowsTheIsoValues) {
   HaptRenderer renderer({.backend = GetParam()});
   FrameStats stats;
   (void)renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "cells drawn"), 0.0);
+  EXPECT_EQ(counter(stats, counter::kCellsDrawn), 0.0);
   scene.isoSurfaces = {{0.55, {1, 1, 1}, 1.0}};
   const ImageRGBA a = renderer.render(scene, stats);
-  const double drawnA = counter(stats, "cells drawn");
+  const double drawnA = counter(stats, counter::kCellsDrawn);
   EXPECT_GT(drawnA, 0.0);
   EXPECT_LT(drawnA, double(mesh.cellCount()));
   bool variantNoted = false;
@@ -420,7 +421,7 @@ TEST_P(HaptIsoGLTest, CullingFollowsTheIsoValues) {
   EXPECT_TRUE(variantNoted);
   scene.isoSurfaces[0].value = 0.1;
   const ImageRGBA b = renderer.render(scene, stats);
-  EXPECT_NE(counter(stats, "cells drawn"), drawnA);
+  EXPECT_NE(counter(stats, counter::kCellsDrawn), drawnA);
   EXPECT_NE(a.pixels, b.pixels);
   const ImageErrors e = compareImage(b, scene, 0, glm::dvec3(0), 2e-3);
   EXPECT_LE(e.bad, 2);
@@ -440,22 +441,22 @@ TEST_P(HaptIsoGLTest, GradientsOnlyWhenAsked) {
     return std::string();
   };
   (void)renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "gradient bytes uploaded"), 0.0);
-  EXPECT_EQ(counter(stats, "iso surfaces"), 0.0);
+  EXPECT_EQ(counter(stats, counter::kGradientBytesUploaded), 0.0);
+  EXPECT_EQ(counter(stats, counter::kIsoSurfaces), 0.0);
   EXPECT_EQ(variantNote().find("iso"), std::string::npos) << variantNote();
   scene.isoSurfaces = {{0.55, {1, 1, 1}, 1.0}, {0.3, {1, 0, 0}, 0.5}};
   stats = {};
   (void)renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "gradient bytes uploaded"), double(mesh.vertexCount() * 16));
+  EXPECT_EQ(counter(stats, counter::kGradientBytesUploaded), double(mesh.vertexCount() * 16));
   EXPECT_NE(variantNote().find(" iso 2"), std::string::npos) << variantNote();
   stats = {};
   (void)renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "gradient bytes uploaded"), 0.0);
+  EXPECT_EQ(counter(stats, counter::kGradientBytesUploaded), 0.0);
   for (auto& v : mesh.arrays[0].values) v *= 2.f;  // a new time step
   ++mesh.arrays[0].revision;
   stats = {};
   (void)renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "gradient bytes uploaded"), double(mesh.vertexCount() * 16));
+  EXPECT_EQ(counter(stats, counter::kGradientBytesUploaded), double(mesh.vertexCount() * 16));
   scene.volume = false;
   stats = {};
   (void)renderer.render(scene, stats);

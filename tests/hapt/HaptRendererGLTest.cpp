@@ -18,6 +18,7 @@
 #include "reference/ReferenceRenderer.h"
 #include "sort/SorterRegistry.h"
 #include "sort/gl/GlSorters.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 namespace {
@@ -318,11 +319,11 @@ TEST_P(HaptRendererGLTest, GpuResidentBitonicMatchesStd) {
     EXPECT_LE(maxAbs, 1e-6);
 
     EXPECT_TRUE(hasNote(gpuStats, "order stays on the GPU"));
-    EXPECT_EQ(counter(gpuStats, "order bytes uploaded"), 0.0);
+    EXPECT_EQ(counter(gpuStats, counter::kOrderBytesUploaded), 0.0);
     // No readback inside the sort phase: the sorter reports none.
     EXPECT_TRUE(hasNote(gpuStats, "readback 0.000 ms"));
     EXPECT_FALSE(hasNote(stdStats, "order stays on the GPU"));
-    EXPECT_EQ(counter(stdStats, "order bytes uploaded"), double(mesh.cellCount() * 4));
+    EXPECT_EQ(counter(stdStats, counter::kOrderBytesUploaded), double(mesh.cellCount() * 4));
   }
 }
 
@@ -337,7 +338,7 @@ TEST_P(HaptRendererGLTest, SorterIsPreparedOncePerMesh) {
       scene.camera.azimuth(azimuth);
       FrameStats stats;
       renderer.render(scene, stats);
-      return counter(stats, "sorter prepares");
+      return counter(stats, counter::kSorterPrepares);
     };
     EXPECT_EQ(frame(a, 0), 1.0) << sorter;
     EXPECT_EQ(frame(a, 10), 0.0) << sorter;
@@ -373,16 +374,16 @@ TEST_P(HaptRendererGLTest, CullingLeavesTheImageUnchanged) {
     for (float v : full.pixels) sum += double(v);
     const double d = maxAbsDiff(culled, full);
     std::printf("cull on vs off (%s, %s): %.0f of %zu cells culled, max abs %.2e\n",
-                GetParam().c_str(), sorter.c_str(), counter(on, "cells culled"), mesh.cellCount(), d);
+                GetParam().c_str(), sorter.c_str(), counter(on, counter::kCellsCulled), mesh.cellCount(), d);
     EXPECT_GT(sum, 1.0) << sorter;  // the image is not empty
     EXPECT_LE(d, 1e-6) << sorter;
-    EXPECT_GT(counter(on, "cells culled"), double(mesh.cellCount()) / 2) << sorter;
-    EXPECT_EQ(counter(on, "cells culled") + counter(on, "cells drawn"), double(mesh.cellCount()));
-    EXPECT_EQ(counter(off, "cells culled"), 0.0) << sorter;
-    EXPECT_EQ(counter(off, "cells drawn"), double(mesh.cellCount())) << sorter;
+    EXPECT_GT(counter(on, counter::kCellsCulled), double(mesh.cellCount()) / 2) << sorter;
+    EXPECT_EQ(counter(on, counter::kCellsCulled) + counter(on, counter::kCellsDrawn), double(mesh.cellCount()));
+    EXPECT_EQ(counter(off, counter::kCellsCulled), 0.0) << sorter;
+    EXPECT_EQ(counter(off, counter::kCellsDrawn), double(mesh.cellCount())) << sorter;
     EXPECT_TRUE(hasNote(on, "shader variant: hapt [")) << sorter;
     if (sorter == "radix") {
-      EXPECT_EQ(counter(on, "order bytes uploaded"), counter(on, "cells drawn") * 4);
+      EXPECT_EQ(counter(on, counter::kOrderBytesUploaded), counter(on, counter::kCellsDrawn) * 4);
     }
   }
 }
@@ -421,9 +422,9 @@ TEST_P(HaptRendererGLTest, MpvoncOrderIsUnchangedByCulling) {
       HaptRenderer({.backend = GetParam(), .sorter = "mpvonc", .cull = false}).render(scene, off);
   const double d = maxAbsDiff(culled, full);
   std::printf("mpvonc cull on vs off (%s): %.0f of %zu cells culled, max abs %.2e\n",
-              GetParam().c_str(), counter(on, "cells culled"), mesh.cellCount(), d);
-  EXPECT_GT(counter(on, "cells culled"), double(mesh.cellCount()) / 3);
-  EXPECT_EQ(counter(on, "cells sorted"), double(mesh.cellCount()));
+              GetParam().c_str(), counter(on, counter::kCellsCulled), mesh.cellCount(), d);
+  EXPECT_GT(counter(on, counter::kCellsCulled), double(mesh.cellCount()) / 3);
+  EXPECT_EQ(counter(on, counter::kCellsSorted), double(mesh.cellCount()));
   EXPECT_TRUE(hasNote(on, "the culled ones were dropped from the order"));
   EXPECT_EQ(d, 0.0);
 }
@@ -466,28 +467,28 @@ TEST_P(HaptRendererGLTest, SortIsSkippedWhileTheViewStays) {
     FrameStats first, second, moved, recoloured, widened;
     const ImageRGBA a = renderer.render(scene, first);
     const ImageRGBA b = renderer.render(scene, second);
-    EXPECT_EQ(counter(first, "sort skipped"), 0.0) << sorter;
-    EXPECT_EQ(counter(second, "sort skipped"), 1.0) << sorter;
-    EXPECT_EQ(counter(second, "order bytes uploaded"), 0.0) << sorter;
+    EXPECT_EQ(counter(first, counter::kSortSkipped), 0.0) << sorter;
+    EXPECT_EQ(counter(second, counter::kSortSkipped), 1.0) << sorter;
+    EXPECT_EQ(counter(second, counter::kOrderBytesUploaded), 0.0) << sorter;
     EXPECT_EQ(maxAbsDiff(a, b), 0.0) << sorter;
 
     Scene turned = scene;
     turned.camera.azimuth(25);
     renderer.render(turned, moved);
-    EXPECT_EQ(counter(moved, "sort skipped"), 0.0) << sorter;
+    EXPECT_EQ(counter(moved, counter::kSortSkipped), 0.0) << sorter;
 
     Scene colour = turned;  // same opacity curve, other colours: the visible set stays
     std::vector<TransferFunction::Node> nodes = colour.tf.nodes();
     for (auto& n : nodes) n.rgb = glm::dvec3(0.5);
     colour.tf = TransferFunction(nodes, 2.0);
     renderer.render(colour, recoloured);
-    EXPECT_EQ(counter(recoloured, "sort skipped"), 1.0) << sorter;
+    EXPECT_EQ(counter(recoloured, counter::kSortSkipped), 1.0) << sorter;
 
     Scene wide = turned;  // opaque everywhere: every cell visible again
     wide.tf = TransferFunction({{0.0, {1, 1, 1}, 1.0}, {1.0, {1, 1, 1}, 1.0}});
     renderer.render(wide, widened);
-    EXPECT_EQ(counter(widened, "sort skipped"), 0.0) << sorter;
-    EXPECT_EQ(counter(widened, "cells culled"), 0.0) << sorter;
+    EXPECT_EQ(counter(widened, counter::kSortSkipped), 0.0) << sorter;
+    EXPECT_EQ(counter(widened, counter::kCellsCulled), 0.0) << sorter;
   }
 }
 
@@ -498,8 +499,8 @@ TEST_P(HaptRendererGLTest, FullyTransparentSceneDrawsNothing) {
   HaptRenderer renderer({.backend = GetParam()});
   FrameStats stats;
   const ImageRGBA img = renderer.render(scene, stats);
-  EXPECT_EQ(counter(stats, "cells drawn"), 0.0);
-  EXPECT_EQ(counter(stats, "sort skipped"), 1.0);
+  EXPECT_EQ(counter(stats, counter::kCellsDrawn), 0.0);
+  EXPECT_EQ(counter(stats, counter::kSortSkipped), 1.0);
   for (float v : img.pixels) ASSERT_EQ(v, 0.f);
 }
 

@@ -34,6 +34,7 @@
 #include "reference/ReferenceRenderer.h"
 #include "scene/IsoOptionText.h"
 #include "sort/testing/SyntheticMeshes.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 namespace {
@@ -423,8 +424,8 @@ TEST_P(IsoSurfaceGLTest, UnlitSurfacesNeedNoGradients) {
                 GetParam().c_str(), modeName(mode), maxDiff, a.rmse, a.maxAbs);
     EXPECT_GT(sum, 1.0);
     EXPECT_LE(maxDiff, 1e-6) << modeName(mode);
-    EXPECT_EQ(test::counter(unlitStats, "gradient bytes uploaded"), 0.0);
-    EXPECT_GT(test::counter(litStats, "gradient bytes uploaded"), 0.0);
+    EXPECT_EQ(test::counter(unlitStats, counter::kGradientBytesUploaded), 0.0);
+    EXPECT_GT(test::counter(litStats, counter::kGradientBytesUploaded), 0.0);
     EXPECT_TRUE(test::hasNote(unlitStats, " iso 2 unlit"));
     if (mode == HaptInterpolation::Exact) {
       EXPECT_LT(a.rmse, 1.5e-3);

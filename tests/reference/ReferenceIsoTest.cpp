@@ -19,6 +19,7 @@
 
 #include "TestMeshes.h"
 #include "core/IsoSurface.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 namespace {
@@ -127,8 +128,8 @@ TEST(ReferenceIsoTest, PlaneInATetrahedronMatchesClosedForm) {
         }
       EXPECT_LE(worst, 1e-5) << "parallel " << parallel << " headlight " << headlight;
       EXPECT_GT(covered, 40);
-      EXPECT_GE(counter(stats, "iso hits"), covered);
-      EXPECT_EQ(counter(stats, "pieces"), 0) << "volume off integrates nothing";
+      EXPECT_GE(counter(stats, counter::kIsoHits), covered);
+      EXPECT_EQ(counter(stats, counter::kPieces), 0) << "volume off integrates nothing";
     }
 }
 
@@ -220,7 +221,7 @@ TEST(ReferenceIsoTest, SeveralSurfacesInOneSegmentInRayOrder) {
       }
     EXPECT_LE(worst, 1e-5) << "azimuth " << azimuth;
     EXPECT_GT(hits, 200);
-    EXPECT_GE(counter(stats, "iso hits"), hits);
+    EXPECT_GE(counter(stats, counter::kIsoHits), hits);
   }
 }
 
@@ -372,7 +373,7 @@ TEST(ReferenceIsoTest, IsoOutsideTheRangeLeavesTheImageUnchanged) {
   s.isoSurfaces = {{-3.0, {1, 1, 1}, 1.0}, {5.0, {1, 0, 1}, 0.7}, {double(hi), {0, 1, 1}, 1.0}};
   FrameStats stats;
   const ImageRGBA withIso = render(s, &stats);
-  EXPECT_EQ(counter(stats, "iso hits"), 0);
+  EXPECT_EQ(counter(stats, counter::kIsoHits), 0);
   ASSERT_EQ(plain.pixels.size(), withIso.pixels.size());
   EXPECT_TRUE(plain.pixels == withIso.pixels);
   double sum = 0;

@@ -16,6 +16,7 @@
 #include "TestMeshes.h"
 #include "core/Error.h"
 #include "reference/TetRayCaster.h"
+#include "render/Counters.h"
 
 namespace ptvr {
 namespace {
@@ -120,7 +121,7 @@ TEST(ReferenceRendererTest, KuhnCubeGridMatchesChordLengths) {
   const ImageRGBA img = renderReference(s, &stats);
   EXPECT_LE(maxChordError(s, img, boxPlanes({-1.5, -1, -1}, {1.5, 1, 1}), 0.45), 1e-5);
   for (const auto& [name, value] : stats.counters)
-    if (name == "walk fallbacks" || name == "walk step limits" || name == "skipped entries") {
+    if (name == counter::kWalkFallbacks || name == counter::kWalkStepLimits || name == counter::kSkippedEntries) {
       EXPECT_EQ(value, 0) << name;
     }
 }
@@ -205,7 +206,7 @@ TEST(ReferenceRendererTest, FlatBoundaryCellIsWalkedThrough) {
     const ImageRGBA img = renderReference(s, &stats);
     EXPECT_LE(maxChordError(s, img, reference::test::tetPlanes(a), 1.6), 1e-5) << elevation;
     for (const auto& [name, value] : stats.counters)
-      if (name == "skipped boundary faces") {
+      if (name == counter::kSkippedBoundaryFaces) {
         EXPECT_EQ(value, 0);
       }
   }
@@ -316,7 +317,7 @@ TEST(ReferenceRendererTest, RingMeshReentersTheBoundary) {
   EXPECT_LE(maxBruteError(s, img, 2e-3), 1e-5);
   double reentries = 0;
   for (const auto& [name, value] : stats.counters)
-    if (name == "boundary re-entries") reentries = value;
+    if (name == counter::kBoundaryReentries) reentries = value;
   EXPECT_GE(reentries, 20);
 }
 
@@ -434,7 +435,7 @@ TEST(ReferenceRendererTest, SpxMatchesBruteForce) {
   const ImageRGBA img = renderReference(s, &stats);
   EXPECT_LE(maxBruteError(s, img, 5e-3), 2e-5);
   for (const auto& [name, value] : stats.counters)
-    if (name == "walk step limits" || name == "skipped entries") {
+    if (name == counter::kWalkStepLimits || name == counter::kSkippedEntries) {
       EXPECT_EQ(value, 0) << name;
     }
 }
