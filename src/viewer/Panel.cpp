@@ -74,7 +74,7 @@ void Panel::drawRenderer(const ViewState& state, PanelRequests& out) {
     if (combo("sorter", sorter, state.choices().sorters)) out.sets.emplace_back("sorter", sorter);
   }
   for (const auto& p : entry->params) {
-    std::string v = state.param(p);
+    std::string v = state.param(p.key);
     if (combo(p.key.c_str(), v, p.values)) out.sets.emplace_back(p.key, v);
   }
 }

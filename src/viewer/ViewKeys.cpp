@@ -6,6 +6,7 @@
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 #include "core/JoinNames.h"
+#include "render/RendererParams.h"
 #include "scene/IsoOptionText.h"
 
 namespace ptvr::viewer {
@@ -18,11 +19,18 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
+std::vector<std::string> declaredKeys(const RendererEntries& renderers) {
+  std::vector<std::string> keys;
+  for (const auto& [name, entry] : renderers)
+    for (const auto& k : paramKeys(entry.params))
+      if (!contains(keys, k)) keys.push_back(k);
+  return keys;
+}
+
 std::vector<std::string> setKeys(const RendererEntries& renderers) {
   std::vector<std::string> keys = {"tf", "sorter", "renderer"};
-  for (const auto& [name, entry] : renderers)
-    for (const auto& p : entry.params)
-      if (!contains(keys, p.key)) keys.push_back(p.key);
+  for (const auto& k : declaredKeys(renderers))
+    if (!contains(keys, k)) keys.push_back(k);
   for (const char* k : {"opacity", "moving", "iso", "light", "volume", "loop"}) keys.push_back(k);
   return keys;
 }
@@ -30,10 +38,9 @@ std::vector<std::string> setKeys(const RendererEntries& renderers) {
 std::vector<std::string> declaredValues(const RendererEntries& renderers, const std::string& key) {
   std::vector<std::string> values;
   for (const auto& [name, entry] : renderers)
-    for (const auto& p : entry.params)
-      if (p.key == key)
-        for (const auto& v : p.values)
-          if (!contains(values, v)) values.push_back(v);
+    if (const RendererParam* p = findParam(entry.params, key))
+      for (const auto& v : p->values)
+        if (!contains(values, v)) values.push_back(v);
   return values;
 }
 

@@ -14,6 +14,10 @@ namespace ptvr::viewer {
 
 using RendererEntries = std::map<std::string, RendererRegistry::Entry>;
 
+// The keys any renderer declares, in the order the renderers, by name, declare them; each
+// once (a key two renderers share is one key).
+std::vector<std::string> declaredKeys(const RendererEntries& renderers);
+
 // tf, sorter, renderer, the declared parameters (in the order the renderers, by name,
 // declare them; each once), opacity, moving, iso, light, volume, loop.
 std::vector<std::string> setKeys(const RendererEntries& renderers);

@@ -7,6 +7,7 @@
 #include "core/JoinNames.h"
 #include "viewer/CameraControl.h"
 #include "io/TransferFunctionFile.h"
+#include "render/RendererParams.h"
 #include "scene/IsoOptionText.h"
 
 namespace ptvr::viewer {
@@ -103,18 +104,13 @@ Changes ViewState::setParam(const std::string& key, const std::string& value) {
   std::vector<std::string> valid = declaredValues(*choices_.renderers, key);
   std::string owner;
   if (const auto* entry = rendererEntry())
-    for (const auto& p : entry->params)
-      if (p.key == key) {
-        valid = p.values;
-        owner = " for renderer " + renderer_;
-      }
-  if (valid.empty()) {
-    std::vector<std::string> keys;
-    for (const auto& [name, entry] : *choices_.renderers)
-      for (const auto& p : entry.params)
-        if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) keys.push_back(p.key);
-    throw Error("set: '" + key + "' is no renderer parameter; valid: " + joinNames(keys));
-  }
+    if (const RendererParam* p = findParam(entry->params, key)) {
+      valid = p->values;
+      owner = " for renderer " + renderer_;
+    }
+  if (valid.empty())
+    throw Error("set: '" + key + "' is no renderer parameter; valid: " +
+                joinNames(declaredKeys(*choices_.renderers)));
   if (std::find(valid.begin(), valid.end(), value) == valid.end())
     throw Error("set " + key + ": unknown value '" + value + "'" + owner + "; valid: " + joinNames(valid));
   rendererOptions_.params[key] = value;
@@ -196,9 +192,10 @@ std::string ViewState::sorter() const {
   return rendererOptions_.sorter.empty() ? entry->defaultSorter : rendererOptions_.sorter;
 }
 
-std::string ViewState::param(const RendererParam& p) const {
-  const auto it = rendererOptions_.params.find(p.key);
-  return it != rendererOptions_.params.end() ? it->second : p.defaultValue;
+std::string ViewState::param(const std::string& key) const {
+  const auto* entry = rendererEntry();
+  if (!entry) throw Error("ViewState::param: unknown renderer '" + renderer_ + "'");
+  return paramValue(renderer_, entry->params, rendererOptions_.params, key);
 }
 
 RendererOptions ViewState::rendererOptionsToCreate() const {

@@ -108,8 +108,9 @@ public:
   // The sorter the renderer draws with (its default when none was set); empty when the
   // renderer takes no sorter.
   std::string sorter() const;
-  // The value of a parameter the renderer declares (its default when none was set).
-  std::string param(const RendererParam& p) const;
+  // The value of a parameter the renderer declares (its default when none was set);
+  // Error when the renderer does not declare `key`.
+  std::string param(const std::string& key) const;
   // The options to create the renderer with: only the params it declares (the others were
   // set for another renderer, which they stay for), no sorter when it takes none.
   RendererOptions rendererOptionsToCreate() const;

@@ -65,7 +65,7 @@ TEST(ViewStateTest, EveryDeclaredParameterIsSet) {
   for (const auto& p : f.entries.at("gpu").params)
     for (const auto& v : p.values) {
       EXPECT_EQ(f.state.set(p.key, v), kRenderer) << p.key;
-      EXPECT_EQ(f.state.param(p), v) << p.key;
+      EXPECT_EQ(f.state.param(p.key), v) << p.key;
     }
 }
 
