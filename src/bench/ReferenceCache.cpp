@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/Camera.h"
 #include "core/Error.h"
 #include "core/Hash.h"
 #include "core/IsoSurface.h"
@@ -41,6 +42,19 @@ std::string num(double v) {
   return buf;
 }
 
+// The camera line of the key, as Camera::toOptions() wrote it when the cache began: keep
+// it byte for byte, or every cached reference is rendered again. (scene::cameraArgs
+// prints a view-up that reads back through makeScene, now and then an ulp off this one.)
+std::string cameraKey(const Camera& c) {
+  const glm::dvec3 up = c.transformUp();
+  const auto vec = [](const glm::dvec3& v) { return num(v.x) + "," + num(v.y) + "," + num(v.z); };
+  std::string s = "--camera-position " + vec(c.position) + " --focal-point " + vec(c.focalPoint) +
+                  " --view-up " + vec(up) + " --view-angle " + num(c.viewAngle);
+  if (c.parallel) s += " --parallel --parallel-scale " + num(c.parallelScale);
+  s += " --clipping-range " + num(c.nearClip) + "," + num(c.farClip);
+  return s;
+}
+
 std::string file(const FileIdentity& f) {
   return f.path + " size " + std::to_string(f.size) + " mtime_ns " + std::to_string(f.mtimeNs);
 }
@@ -59,7 +73,7 @@ std::string referenceKeyText(const ReferenceInputs& in, const Scene& scene) {
   for (const auto& n : scene.tf.nodes())
     s += "tf node: " + num(n.x) + " " + num(n.rgb.r) + " " + num(n.rgb.g) + " " + num(n.rgb.b) +
          " " + num(n.opacity) + "\n";
-  s += "camera: " + scene.camera.toOptions() + "\n";
+  s += "camera: " + cameraKey(scene.camera) + "\n";
   s += "size: " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + "\n";
   // Iso-surface lines only when they shape the image, so the keys of scenes without
   // them (and their cached references) are what they were before iso-surfaces existed.

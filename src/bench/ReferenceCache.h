@@ -1,8 +1,8 @@
 #pragma once
 // Reference images of `ptvr bench`, cached under DIR/cache/<hash>.exr by a hash of all
 // that determines them: the mesh and q files (path, size, modification time), format,
-// time step, array, transfer-function nodes and unit distance, the camera as
-// Camera::toOptions() writes it, the image size, kReferenceVersion, and, only when the
+// time step, array, transfer-function nodes and unit distance, the camera (its options
+// with %.17g numbers and the view-up of the view matrix), the image size, kReferenceVersion, and, only when the
 // scene has them, the iso-surfaces with their light and volume off. Beside each
 // image, <hash>.json holds the key text and the seconds the reference took.
 #include <cstdint>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include <glm/common.hpp>
@@ -217,25 +216,6 @@ Ray Camera::pixelRay(int i, int j, int width, int height) const {
     ray.tFar = farClip * len;
   }
   return ray;
-}
-
-std::string Camera::toOptions() const {
-  const glm::dvec3 up = transformUp();
-  auto vec = [](const glm::dvec3& v) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g", v.x, v.y, v.z);
-    return std::string(buf);
-  };
-  auto num = [](double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
-  std::string s = "--camera-position " + vec(position) + " --focal-point " + vec(focalPoint) +
-                  " --view-up " + vec(up) + " --view-angle " + num(viewAngle);
-  if (parallel) s += " --parallel --parallel-scale " + num(parallelScale);
-  s += " --clipping-range " + num(nearClip) + "," + num(farClip);
-  return s;
 }
 
 }  // namespace ptvr

@@ -5,7 +5,6 @@
 // height in world units), and a clipping range measured along the direction of
 // projection from the camera position.
 #include <optional>
-#include <string>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -74,13 +73,6 @@ struct Camera {
   // [nearClip, farClip]: tNear/tFar are distances along the ray from its origin, which
   // is the eye (perspective) or the point on the plane through the eye (parallel).
   Ray pixelRay(int i, int j, int width, int height) const;
-
-  // One line of CLI options that reproduces this camera exactly:
-  //   --camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle a
-  //   [--parallel --parallel-scale s] --clipping-range n,f
-  // with %.17g numbers (they round-trip). The view-up written is the one the view
-  // matrix uses (see transformUp()).
-  std::string toOptions() const;
 
   // The view-up the view matrix is built from: viewUp, except right after elevation(),
   // where VTK builds its view transform from the view-up rotated along with the

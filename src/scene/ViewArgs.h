@@ -48,8 +48,7 @@ std::string formatViewArgs(const ViewArgs& view);
 //   --camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle a
 //   [--parallel --parallel-scale s] --clipping-range n,f
 // The view-up written is one that makeScene turns back into the one the view matrix uses
-// (Camera::transformUp()). Camera::toOptions() writes that up itself (the same line but for
-// the last bits of the view-up, now and then); it stays for ReferenceCache's key.
+// (Camera::transformUp()), now and then an ulp off it.
 std::string cameraArgs(const Camera& camera);
 
 // `word` as a POSIX shell reads it back: unchanged when it holds only characters no shell

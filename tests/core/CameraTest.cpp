@@ -3,12 +3,8 @@
 // vtkCamera::Azimuth / Elevation / OrthogonalizeViewUp, with the renderer's
 // NearClippingPlaneTolerance set to 0.001) for the same sequences of calls.
 #include <cmath>
-#include <cstdlib>
-#include <map>
 #include <numbers>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -338,82 +334,4 @@ TEST(CameraTest, PixelRayRightAfterElevationUsesTheTransformUp) {
   Camera c = Camera::reset(box({0, 0, 0}, {1, 1, 1}));
   c.elevation(90);
   checkRays(c, 20, 10);
-}
-
-namespace {
-
-// Parses the toOptions() line back (test-local parser).
-Camera parseOptions(const std::string& line) {
-  std::istringstream in(line);
-  std::map<std::string, std::string> opt;
-  std::string key;
-  Camera c;
-  while (in >> key) {
-    if (key == "--parallel") {
-      c.parallel = true;
-      continue;
-    }
-    std::string value;
-    in >> value;
-    opt[key] = value;
-  }
-  auto nums = [](const std::string& s) {
-    std::vector<double> v;
-    std::size_t pos = 0;
-    while (pos <= s.size()) {
-      const std::size_t comma = s.find(',', pos);
-      v.push_back(std::strtod(s.substr(pos, comma - pos).c_str(), nullptr));
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
-    }
-    return v;
-  };
-  auto vec = [&](const std::string& k) {
-    const auto v = nums(opt.at(k));
-    EXPECT_EQ(v.size(), 3u) << k;
-    return glm::dvec3(v[0], v[1], v[2]);
-  };
-  c.position = vec("--camera-position");
-  c.focalPoint = vec("--focal-point");
-  c.viewUp = vec("--view-up");
-  c.viewAngle = nums(opt.at("--view-angle")).at(0);
-  if (opt.count("--parallel-scale")) c.parallelScale = nums(opt.at("--parallel-scale")).at(0);
-  const auto clip = nums(opt.at("--clipping-range"));
-  EXPECT_EQ(clip.size(), 2u);
-  c.nearClip = clip.at(0);
-  c.farClip = clip.at(1);
-  return c;
-}
-
-}  // namespace
-
-TEST(CameraTest, ToOptionsRoundTrips) {
-  Camera c = Camera::reset(box({-1.1, 2.3, 0.7}, {3.3, 2.55, 7.1}));
-  c.azimuth(33.3);
-  c.elevation(12.1);
-  c.orthogonalizeViewUp();
-  c.zoom(1.7);
-  for (bool parallel : {false, true}) {
-    c.parallel = parallel;
-    const std::string line = c.toOptions();
-    EXPECT_EQ(line.find("--parallel") != std::string::npos, parallel) << line;
-    const Camera d = parseOptions(line);
-    EXPECT_EQ(d.position, c.position) << line;
-    EXPECT_EQ(d.focalPoint, c.focalPoint);
-    EXPECT_EQ(d.viewUp, c.viewUp);
-    EXPECT_EQ(d.viewAngle, c.viewAngle);
-    EXPECT_EQ(d.parallel, c.parallel);
-    if (parallel) {
-      EXPECT_EQ(d.parallelScale, c.parallelScale);
-    }
-    EXPECT_EQ(d.nearClip, c.nearClip);
-    EXPECT_EQ(d.farClip, c.farClip);
-    EXPECT_EQ(d.viewMatrix(), c.viewMatrix());
-    EXPECT_EQ(d.projectionMatrix(1.25), c.projectionMatrix(1.25));
-  }
-  // Right after elevation the line carries the transform's view-up, so the parsed camera
-  // renders the same image.
-  c.elevation(90);
-  const Camera e = parseOptions(c.toOptions());
-  EXPECT_EQ(e.viewMatrix(), c.viewMatrix());
 }

@@ -180,7 +180,10 @@ TEST(ViewArgsTest, CamerasRoundTrip) {
     const Parsed second = parse(mesh, printed);
     expectSameScene(first.scene, second.scene, line + "\n -> " + printed);
     EXPECT_EQ(formatViewArgs(second.args), printed) << line;
-    moved += cameraArgs(first.scene.camera) != first.scene.camera.toOptions();
+    const glm::dvec3 up = first.scene.camera.transformUp();
+    char upText[128];
+    std::snprintf(upText, sizeof upText, " --view-up %.17g,%.17g,%.17g ", up.x, up.y, up.z);
+    moved += cameraArgs(first.scene.camera).find(upText) == std::string::npos;
   }
   // Not a requirement, a sign that the case the search is for occurs at all.
   std::printf("view-ups written off by an ulp to read back: %d of 200\n", moved);

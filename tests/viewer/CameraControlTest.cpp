@@ -46,7 +46,7 @@ TEST(CameraControlTest, OrbitKeepsDistanceFocalPointAndOrthogonalUp) {
   EXPECT_EQ(c.focalPoint, fp);
   EXPECT_NEAR(glm::dot(c.viewUp, c.directionOfProjection()), 0.0, 1e-12);
   EXPECT_NEAR(glm::length(c.viewUp), 1.0, 1e-12);
-  EXPECT_FALSE(c.elevatedUp.has_value());  // toOptions() writes the up the view uses
+  EXPECT_FALSE(c.elevatedUp.has_value());  // viewUp is the up the view uses (transformUp())
 }
 
 TEST(CameraControlTest, ElevationAnglesAddUp) {
