@@ -1,7 +1,7 @@
-# Time-series playback: Series (pvd, numbered files, array globs), Prefetcher, Player.
+# Time-series playback: Prefetcher, Player (io/Series itself: tests/io/SeriesTest.cpp).
 # PlayerTest runs once with the CPU reference renderer (cpu) and once with HAPT (gl).
 ptvr_add_test(ptvr_play_test LABELS cpu
-  SOURCES SeriesTest.cpp PlayerTest.cpp
+  SOURCES PlayerTest.cpp
   LIBS ptvr_play ptvr_io ptvr_builtin_renderers ptvr_sort)
 target_compile_definitions(ptvr_play_test PRIVATE PTVR_PLAY_RENDERER="reference")
 ptvr_add_test(ptvr_play_gl_test LABELS gl

@@ -1,6 +1,6 @@
 // io/Series: .pvd, numbered and array-glob series, topology detection, missing and
-// corrupt steps. Its parts have their own tests: tests/io/PvdScannerTest.cpp,
-// FilePatternTest.cpp, VtuScalarBlockTest.cpp, and tests/core/GlobTest.cpp.
+// corrupt steps. Its parts have their own tests beside this one (PvdScannerTest.cpp,
+// FilePatternTest.cpp, VtuScalarBlockTest.cpp) and tests/core/GlobTest.cpp.
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -11,6 +11,7 @@
 #include "io/MeshReader.h"
 #include "io/Series.h"
 #include "SeriesFiles.h"
+#include "TestFiles.h"
 
 namespace ptvr {
 namespace {
