@@ -8,6 +8,7 @@
 #include "core/JoinNames.h"
 #include "render/RendererParams.h"
 #include "scene/IsoOptionText.h"
+#include "scene/OptionParse.h"
 
 namespace ptvr::viewer {
 
@@ -45,17 +46,10 @@ std::vector<std::string> declaredValues(const RendererEntries& renderers, const 
 }
 
 double parseOpacityScale(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    throw Error("set opacity: '" + text + "' is not a finite number");
-  if (!(v > 0)) throw Error("set opacity: the scale must be positive, got " + text);
-  return v;
+  const std::optional<double> v = scene::finiteNumber(text);
+  if (!v) throw Error("set opacity: '" + text + "' is not a finite number");
+  if (!(*v > 0)) throw Error("set opacity: the scale must be positive, got " + text);
+  return *v;
 }
 
 bool parseOnOff(const std::string& key, const std::string& text) {
