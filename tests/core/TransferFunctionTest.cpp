@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ColorChecks.h"
 #include "../common/ErrorChecks.h"
 #include "core/Error.h"
 #include "core/TransferFunction.h"
@@ -20,12 +21,7 @@ using CS = TransferFunction::ColorSpace;
 namespace {
 
 using test::expectError;
-
-void expectRgb(const glm::dvec4& v, double r, double g, double b, double tol, double x) {
-  EXPECT_NEAR(v.r, r, tol) << "x = " << x;
-  EXPECT_NEAR(v.g, g, tol) << "x = " << x;
-  EXPECT_NEAR(v.b, b, tol) << "x = " << x;
-}
+using test::expectRgb;
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ColorChecks.h"
 #include "../common/ErrorChecks.h"
 #include "core/Error.h"
 #include "core/TransferFunction.h"
@@ -22,6 +23,7 @@ using CS = TransferFunction::ColorSpace;
 namespace {
 
 using test::expectError;
+using test::expectRgb;
 
 std::string writeFile(const std::string& name, const std::string& text) {
   const std::filesystem::path dir = std::filesystem::path(PTVR_TEST_OUTPUT) / "transfer_function";
@@ -29,12 +31,6 @@ std::string writeFile(const std::string& name, const std::string& text) {
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;
-}
-
-void expectRgb(const glm::dvec4& v, double r, double g, double b, double tol, double x) {
-  EXPECT_NEAR(v.r, r, tol) << "x = " << x;
-  EXPECT_NEAR(v.g, g, tol) << "x = " << x;
-  EXPECT_NEAR(v.b, b, tol) << "x = " << x;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "io/Series.h"
+#include "ThreeStepSeries.h"
 #include "viewer/StepLoader.h"
 
 using namespace ptvr;
@@ -15,20 +16,7 @@ using namespace ptvr::viewer;
 
 namespace {
 
-// Steps 0 and 1: the bundled mesh; step 2: a file that does not exist.
-std::string writePvd() {
-  const auto dir = std::filesystem::path(PTVR_TEST_OUTPUT) / "viewer" / "steploader";
-  std::filesystem::create_directories(dir);
-  const auto mesh = std::filesystem::path(PTVR_SOURCE_DIR) / "meshes" / "post.vtk";
-  const auto path = dir / "three.pvd";
-  std::ofstream out(path);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
-      << "<DataSet timestep=\"0\" file=\"" << mesh.string() << "\"/>\n"
-      << "<DataSet timestep=\"0.5\" file=\"" << mesh.string() << "\"/>\n"
-      << "<DataSet timestep=\"1\" file=\"" << (dir / "missing.vtu").string() << "\"/>\n"
-      << "</Collection>\n</VTKFile>\n";
-  return path.string();
-}
+std::string writePvd() { return test::writeThreeStepPvd("steploader"); }
 
 // Polls until step k is ready (the loader's thread is working meanwhile).
 bool waitReady(const StepLoader& loader, std::size_t k) {
