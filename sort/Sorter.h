@@ -29,6 +29,7 @@ struct SortView {
   glm::dvec3 eye{0.0};        // camera position
   glm::dvec3 direction{0, 0, -1};  // unit direction of projection (eye -> focal point)
   bool parallel = false;      // orthographic: only `direction` matters
+  bool operator==(const SortView&) const = default;
 };
 
 // eye = position, direction = normalize(focalPoint - position), parallel = parallel.

@@ -30,6 +30,7 @@ public:
     double x;        // scalar value
     glm::dvec3 rgb;  // colour in [0,1]
     double opacity;  // ≥ 0, per unitDistance
+    bool operator==(const Node&) const = default;
   };
 
   TransferFunction() = default;

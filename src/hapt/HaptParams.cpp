@@ -26,6 +26,14 @@ constexpr Choice<HaptIntegration> kIntegrate[] = {
     {"preint", HaptIntegration::Preint},
     {"linear", HaptIntegration::Linear},
 };
+// The name a table gives `value` (every value of the enums has its row).
+template <class T, std::size_t N>
+std::string_view nameOf(const Choice<T> (&table)[N], T value) {
+  for (const auto& c : table)
+    if (c.value == value) return c.name;
+  return "?";
+}
+
 constexpr Choice<bool> kCull[] = {
     {"on", true},
     {"off", false},
@@ -86,6 +94,9 @@ const RendererParams& haptParams() {
   }();
   return declared;
 }
+
+std::string_view valueName(HaptInterpolation interpolation) { return nameOf(kInterp, interpolation); }
+std::string_view valueName(HaptIntegration integration) { return nameOf(kIntegrate, integration); }
 
 HaptConfig haptConfig(const RendererOptions& options) {
   // Also checked by RendererRegistry::create(); here too, for callers that make the

@@ -4,6 +4,7 @@
 // the same table the parser reads, and each default is HaptConfig's own, so a new value
 // is one line of that table (and a word in the description).
 #include <memory>
+#include <string_view>
 
 #include "hapt/HaptRenderer.h"
 #include "render/RendererParams.h"
@@ -16,6 +17,11 @@ const RendererParams& haptParams();
 // `options` as a HaptConfig (backend, sorter, params). Throws Error naming the option at
 // fault and listing the valid keys or values (checkParams).
 HaptConfig haptConfig(const RendererOptions& options);
+
+// The declared value names of a mode ("exact", "ppi", ...), from the same tables: the
+// shader variant's name (hapt/HaptVariant.h) spells the modes with them.
+std::string_view valueName(HaptInterpolation interpolation);
+std::string_view valueName(HaptIntegration integration);
 
 // The registry's factory for "hapt".
 std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options);

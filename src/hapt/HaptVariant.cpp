@@ -1,14 +1,13 @@
 #include "hapt/HaptVariant.h"
 
+#include "hapt/HaptParams.h"
+
 namespace ptvr {
 
 std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
-  const bool exact = config.interpolation == HaptInterpolation::Exact;
-  const bool linear = config.integration == HaptIntegration::Linear;
-  const bool table = config.integration == HaptIntegration::PsiTable;
-  const bool preint = config.integration == HaptIntegration::Preint;
-  return std::to_string(v.nodeCount) + (exact ? " exact" : " hapt") +
-         (linear ? " linear" : table ? " table" : preint ? " preint" : " ppi") +
+  // The modes by their declared names (hapt/HaptParams.h), so a new value names itself.
+  return std::to_string(v.nodeCount) + " " + std::string(valueName(config.interpolation)) + " " +
+         std::string(valueName(config.integration)) +
          (v.isoCount > 0 ? " iso " + std::to_string(v.isoCount) + (v.unlit ? " unlit" : "")
                          : std::string()) +
          (v.volume ? "" : " no-volume") + (v.parallel ? " parallel" : " perspective") +

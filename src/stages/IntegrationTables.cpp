@@ -49,12 +49,7 @@ const GLTexture& IntegrationTables::psi() {
 }
 
 bool IntegrationTables::PreintKey::operator==(const PreintKey& o) const {
-  return values == o.values && tf.nodes().size() == o.tf.nodes().size() &&
-         tf.unitDistance() == o.tf.unitDistance() &&
-         std::equal(tf.nodes().begin(), tf.nodes().end(), o.tf.nodes().begin(),
-                    [](const auto& a, const auto& b) {
-                      return a.x == b.x && a.rgb == b.rgb && a.opacity == b.opacity;
-                    });
+  return values == o.values && tf.unitDistance() == o.tf.unitDistance() && tf.nodes() == o.tf.nodes();
 }
 
 void IntegrationTables::rebuild(const TetMesh& mesh, std::size_t array, const TransferFunction& tf) {

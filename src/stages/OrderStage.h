@@ -52,10 +52,7 @@ private:
   struct OrderKey {
     SortView view;
     VisibleVersion visible;
-    bool operator==(const OrderKey& o) const {
-      return view.eye == o.view.eye && view.direction == o.view.direction &&
-             view.parallel == o.view.parallel && visible == o.visible;
-    }
+    bool operator==(const OrderKey&) const = default;
   };
   void sort(const TetMesh& mesh, const SortView& view, const VisibleCells& visible,
             FrameStats& stats);
