@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "sort/gl/GlSorters.h"
 #include "sort/testing/SyntheticMeshes.h"
@@ -73,12 +74,8 @@ int main(int argc, char** argv) {
                          : variant == 2 ? HaptIntegration::Linear
                          : variant == 3 ? HaptIntegration::Preint
                                         : HaptIntegration::Ppi;
-      const std::string mode = std::string(interp == HaptInterpolation::Exact ? "exact" : "hapt") +
-                               (constant                             ? "-const"
-                                : integ == HaptIntegration::Ppi      ? "-ppi"
-                                : integ == HaptIntegration::PsiTable ? "-table"
-                                : integ == HaptIntegration::Preint   ? "-preint"
-                                                                     : "-linear");
+      const std::string mode = std::string(valueName(interp)) + "-" +
+                               (constant ? std::string("const") : std::string(valueName(integ)));
       if (!selected(mode, constant)) continue;
       for (const bool textureBuffers : fetchModes) {
       HaptRenderer r({.backend = backend, .sorter = sorter, .interpolation = interp,
@@ -104,7 +101,7 @@ int main(int argc, char** argv) {
         return v[v.size() / 2];
       };
       std::printf("  interp %-5s integrate %-6s fetch %-9s total %.3f s (cpu %.3f s) |",
-                  interp == HaptInterpolation::Exact ? "exact" : "hapt",
+                  valueName(interp).data(),
                   mode.c_str() + mode.find('-') + 1, textureBuffers ? "texbuffer" : "ssbo",
                   median(totals), median(cpu));
       for (const auto& [name, v] : phases) std::printf(" %s %.3f", name.c_str(), median(v));

@@ -24,6 +24,7 @@
 #include "gl/Bindings.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "../common/StatsChecks.h"
 #include "sort/testing/SyntheticMeshes.h"
@@ -261,7 +262,7 @@ TetMesh quadraticBlock() {
 }
 
 
-const char* modeName(HaptInterpolation m) { return m == HaptInterpolation::Exact ? "exact" : "hapt"; }
+const char* modeName(HaptInterpolation m) { return valueName(m).data(); }  // a literal: terminated
 
 class HaptIsoGLTest : public ::testing::TestWithParam<std::string> {
 protected:

@@ -120,7 +120,7 @@ Scene makeScene(const TetMesh& mesh, bool parallel, double tau, glm::dvec3 colou
 
 class HaptRendererGLTest : public ::testing::TestWithParam<std::string> {};
 
-const char* modeName(HaptInterpolation m) { return m == HaptInterpolation::Exact ? "exact" : "hapt"; }
+const char* modeName(HaptInterpolation m) { return valueName(m).data(); }  // a literal: terminated
 
 // Thresholds: max |error| is set by silhouette pixels (coverage is decided at the pixel
 // centre, where the chord is near 0, so a pixel there is either right or nearly right);
@@ -253,10 +253,7 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
         maxAbs = std::max(maxAbs, std::abs(d));
       }
       const double rmse = std::sqrt(sum / double(got.pixels.size()));
-      const char* name = integration == HaptIntegration::Ppi        ? "ppi"
-                         : integration == HaptIntegration::PsiTable ? "table"
-                         : integration == HaptIntegration::Preint   ? "preint"
-                                                                    : "linear";
+      const char* name = valueName(integration).data();
       std::printf("breakpoints vs reference (%s, %s, %s): RMSE %.2e max abs %.2e\n",
                   GetParam().c_str(), parallel ? "ortho" : "perspective", name, rmse, maxAbs);
       EXPECT_EQ(nan, 0);
@@ -448,7 +445,7 @@ TEST_P(HaptRendererGLTest, TextureBufferFetchMatchesStorageBuffers) {
       double sum = 0;
       for (float v : want.pixels) sum += double(v);
       EXPECT_GT(sum, 1.0);
-      EXPECT_EQ(maxAbsDiff(want, got), 0.0) << (interp == HaptInterpolation::Exact ? "exact" : "hapt")
+      EXPECT_EQ(maxAbsDiff(want, got), 0.0) << valueName(interp)
                                             << " step " << step;
       EXPECT_TRUE(hasNote(b, "texture-buffers"));
     }

@@ -25,6 +25,7 @@
 
 #include "core/IsoSurface.h"
 #include "gl/Context.h"
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "image/ImageCompare.h"
 #include "image/ImageIO.h"
@@ -39,7 +40,7 @@
 namespace ptvr {
 namespace {
 
-const char* modeName(HaptInterpolation m) { return m == HaptInterpolation::Exact ? "exact" : "hapt"; }
+const char* modeName(HaptInterpolation m) { return valueName(m).data(); }  // a literal: terminated
 
 // The unit cube [0, 1]³ (or [lo, hi]³) in n³ Kuhn cells with the scalar f(world position).
 template <class F>

@@ -12,6 +12,7 @@
 #include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
 #include "gl/Program.h"
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "image/ImageCompare.h"
 #include "reference/ReferenceRenderer.h"
@@ -112,7 +113,7 @@ TEST_P(AccumulationRenderGLTest, TenThousandThinCellsMatchReference) {
     const double e = worstVsExact(img);
     const ImageDiff d = compareImages(img, ref);
     std::printf("ACCUM column %s | HAPT %s RGBA32F: vs exact max %.2e, vs reference max %.2e rmse %.2e\n",
-                GetParam().c_str(), interp == HaptInterpolation::Exact ? "exact" : "hapt", e, d.maxAbs, d.rmse);
+                GetParam().c_str(), valueName(interp).data(), e, d.maxAbs, d.rmse);
     // 6·10⁴ cells, each rounding the blend once (6e-8 relative) and its own segment
     EXPECT_LE(e, 2e-3) << "HAPT over 1e4 slabs drifts from the closed form";
   }

@@ -16,6 +16,7 @@
 #include "../gl/GLTestFixture.h"
 #include "gl/FloatFramebuffer.h"
 #include "gl/Program.h"
+#include "hapt/HaptParams.h"
 #include "hapt/HaptRenderer.h"
 #include "image/ImageCompare.h"
 #include "image/ImageIO.h"
@@ -160,7 +161,7 @@ protected:
   std::map<std::pair<int, bool>, std::unique_ptr<HaptRenderer>> renderers;
 };
 
-const char* interpName(HaptInterpolation m) { return m == HaptInterpolation::Exact ? "exact" : "hapt"; }
+const char* interpName(HaptInterpolation m) { return valueName(m).data(); }  // a literal: terminated
 
 // --- degenerate cells --------------------------------------------------------------------
 struct DegenerateCase {
