@@ -4,5 +4,6 @@
 add_library(ptvr_core STATIC TetMesh.cpp Camera.cpp TransferFunction.cpp
   VertexGradients.cpp IsoSurface.cpp Glob.cpp)
 target_include_directories(ptvr_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_core PUBLIC glm::glm PRIVATE ptvr_warnings)
+# OpenMP: the face adjacency sorts its buckets in parallel.
+target_link_libraries(ptvr_core PUBLIC glm::glm PRIVATE ptvr_warnings OpenMP::OpenMP_CXX)
 ptvr_forbid_links(ptvr_core "^ptvr_(gl|shaders|presets|io)$" "^VTK::" "^nlohmann_json" "^PkgConfig::" "^CLI11")

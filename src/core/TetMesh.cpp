@@ -109,57 +109,95 @@ const std::vector<glm::vec3>& TetMesh::vertexGradients(std::size_t array) const 
 }
 
 namespace {
-struct FaceKey {
-  std::array<std::uint32_t, 3> v;  // sorted vertex ids
-  std::uint32_t cell;
+
+bool repeatsVertex(const Tet& t) {
+  return t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3];
+}
+
+// A face under its smallest vertex: the other two (sorted) and whose face it is.
+struct FaceEntry {
+  std::uint32_t v1, v2, cell;
   std::uint8_t face;
 };
+
 }  // namespace
 
-// Sort all 4n faces by their sorted vertex triple; equal neighbours in the sorted list
-// are the two sides of an interior face. O(n log n), no hash tables, deterministic.
-// A cell that repeats a vertex (zero volume by construction, e.g. SPX's cell 1) takes no
-// part: two of its faces are the same triangle and would pair with each other or make a
-// real face look non-manifold. Its neighbours are all kBoundary and none of its faces
-// is listed as a boundary face; quality() counts it.
+// Every face, bucketed by its smallest vertex (a counting sort), each bucket sorted by
+// (middle vertex, largest vertex, cell, face): the order of one sort of all 4n faces by
+// (sorted vertex triple, cell, face), so equal neighbours are the two sides of an
+// interior face. O(n) plus small sorts, the buckets in parallel; no hash tables,
+// deterministic. A cell that repeats a vertex (zero volume by construction, e.g. SPX's
+// cell 1) takes no part: two of its faces are the same triangle and would pair with each
+// other or make a real face look non-manifold. Its neighbours are all kBoundary and none
+// of its faces is listed as a boundary face; quality() counts it.
 void TetMesh::buildAdjacency() const {
   const std::size_t n = tets.size();
-  std::vector<FaceKey> faces;
-  faces.reserve(4 * n);
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto& t = tets[c];
-    if (t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] ||
-        t[2] == t[3])
-      continue;
-    for (int f = 0; f < 4; ++f) {
-      const auto s = faceSlots(f);
-      std::array<std::uint32_t, 3> v{tets[c][s[0]], tets[c][s[1]], tets[c][s[2]]};
-      std::sort(v.begin(), v.end());
-      faces.push_back({v, static_cast<std::uint32_t>(c), static_cast<std::uint8_t>(f)});
+  std::uint32_t maxId = 0;
+  for (const auto& t : tets) maxId = std::max({maxId, t[0], t[1], t[2], t[3]});
+  const std::size_t buckets = n == 0 ? 0 : std::size_t(maxId) + 1;
+  auto sorted = [](const Tet& t, int f) {
+    const auto s = faceSlots(f);
+    std::uint32_t a = t[std::size_t(s[0])], b = t[std::size_t(s[1])], c = t[std::size_t(s[2])];
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    return std::array<std::uint32_t, 3>{a, b, c};
+  };
+  std::vector<std::size_t> start(buckets + 1, 0);
+  for (const auto& t : tets)
+    if (!repeatsVertex(t))
+      for (int f = 0; f < 4; ++f) ++start[sorted(t, f)[0] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<FaceEntry> faces(buckets ? start[buckets] : 0);
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - (buckets ? 1 : 0));
+    for (std::size_t c = 0; c < n; ++c) {
+      if (repeatsVertex(tets[c])) continue;
+      for (int f = 0; f < 4; ++f) {
+        const auto v = sorted(tets[c], f);
+        faces[next[v[0]]++] = {v[1], v[2], static_cast<std::uint32_t>(c), static_cast<std::uint8_t>(f)};
+      }
     }
   }
-  std::sort(faces.begin(), faces.end(), [](const FaceKey& a, const FaceKey& b) {
-    return a.v != b.v ? a.v < b.v : (a.cell != b.cell ? a.cell < b.cell : a.face < b.face);
-  });
   std::vector<std::array<std::int32_t, 4>> nb(n, {kBoundary, kBoundary, kBoundary, kBoundary});
   std::vector<BoundaryFace> boundary;
   std::size_t nonManifold = 0;
-  for (std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].v == faces[i].v) ++j;
-    const std::size_t count = j - i;
-    if (count == 2) {
-      nb[faces[i].cell][faces[i].face] = static_cast<std::int32_t>(faces[i + 1].cell);
-      nb[faces[i + 1].cell][faces[i + 1].face] = static_cast<std::int32_t>(faces[i].cell);
-    } else if (count == 1) {
-      boundary.push_back({faces[i].cell, faces[i].face});
-    } else {
-      // More than two cells on one face: the mesh is not a manifold there. Leave the
-      // face as boundary on every cell so walks stop instead of jumping arbitrarily.
-      ++nonManifold;
-      for (std::size_t k = i; k < j; ++k) boundary.push_back({faces[k].cell, faces[k].face});
+#pragma omp parallel
+  {
+    std::vector<BoundaryFace> mine;
+    std::size_t mineNonManifold = 0;
+#pragma omp for schedule(dynamic, 1024) nowait
+    for (std::int64_t bucket = 0; bucket < std::int64_t(buckets); ++bucket) {
+      const auto first = faces.begin() + std::ptrdiff_t(start[std::size_t(bucket)]);
+      const auto last = faces.begin() + std::ptrdiff_t(start[std::size_t(bucket) + 1]);
+      std::sort(first, last, [](const FaceEntry& a, const FaceEntry& b) {
+        if (a.v1 != b.v1) return a.v1 < b.v1;
+        if (a.v2 != b.v2) return a.v2 < b.v2;
+        return a.cell != b.cell ? a.cell < b.cell : a.face < b.face;
+      });
+      for (auto i = first; i != last;) {
+        auto j = i + 1;
+        while (j != last && j->v1 == i->v1 && j->v2 == i->v2) ++j;
+        const auto count = j - i;
+        if (count == 2) {
+          nb[i->cell][i->face] = static_cast<std::int32_t>((i + 1)->cell);
+          nb[(i + 1)->cell][(i + 1)->face] = static_cast<std::int32_t>(i->cell);
+        } else if (count == 1) {
+          mine.push_back({i->cell, i->face});
+        } else {
+          // More than two cells on one face: the mesh is not a manifold there. Leave the
+          // face as boundary on every cell so walks stop instead of jumping arbitrarily.
+          ++mineNonManifold;
+          for (auto k = i; k != j; ++k) mine.push_back({k->cell, k->face});
+        }
+        i = j;
+      }
     }
-    i = j;
+#pragma omp critical(ptvr_adjacency)
+    {
+      boundary.insert(boundary.end(), mine.begin(), mine.end());
+      nonManifold += mineNonManifold;
+    }
   }
   std::sort(boundary.begin(), boundary.end(), [](const BoundaryFace& a, const BoundaryFace& b) {
     return a.cell != b.cell ? a.cell < b.cell : a.face < b.face;
@@ -228,8 +266,7 @@ const MeshQuality& TetMesh::quality() const {
     for (std::size_t c = 0; c < tets.size(); ++c) {
       const auto& t = tets[c];
       for (auto v : t) used[v] = 1;
-      const bool repeated = t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] ||
-                            t[1] == t[3] || t[2] == t[3];
+      const bool repeated = repeatsVertex(t);
       if (repeated) ++q.repeatedVertexCells;
       if (repeated || std::abs(vol[c]) <= eps)
         ++q.degenerate;
@@ -317,6 +354,24 @@ bool TetMesh::computeBoundaryConvex() const {
   for (std::uint32_t i = 1; i < bf.size(); ++i)
     if (find(i) != root) return false;  // several boundary surfaces: a cavity or pieces
   return true;
+}
+
+namespace {
+template <class T>
+std::size_t capacityBytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t TetMesh::hostBytes() const {
+  std::size_t n = sizeof(*this) + capacityBytes(positions) + capacityBytes(tets) + capacityBytes(arrays) +
+                  capacityBytes(times);
+  for (const auto& a : arrays) n += capacityBytes(a.values) + a.name.capacity();
+  if (neighbors_) n += capacityBytes(*neighbors_);
+  if (boundary_) n += capacityBytes(*boundary_);
+  if (volumes_) n += capacityBytes(*volumes_);
+  for (const auto& g : gradients_) n += capacityBytes(g.gradients);
+  return n;
 }
 
 }  // namespace ptvr

@@ -104,6 +104,10 @@ public:
   // Drops every cached derived quantity (call after editing the primary data).
   void invalidate();
 
+  // Bytes held on the host now: the primary data's capacity plus every derived
+  // quantity computed so far (adjacency, boundary, volumes, gradients).
+  std::size_t hostBytes() const;
+
   // An id unique to this object and this state of its geometry and cells: every mesh
   // object gets a new one (copies and moves included) and invalidate() issues another.
   // Renderers key what they uploaded on it, not on the object's address (a new mesh can

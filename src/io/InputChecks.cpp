@@ -96,6 +96,21 @@ std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>> duplicateCells(c
   return {n, first};
 }
 
+using DuplicateCount = std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>>;
+
+// Whether two cells may have the same vertex set, from the adjacency the quality counts
+// built anyway: exactly two copies are each other's neighbour across all four faces,
+// three or more make those faces non-manifold, and cells that repeat a vertex take no
+// part in the adjacency. Otherwise there is no duplicate, and the sort of every cell's
+// vertex set that finds them (a tenth of a second per million cells) is skipped.
+bool mayHaveDuplicateCells(const TetMesh& mesh) {
+  const MeshQuality& q = mesh.quality();
+  if (q.repeatedVertexCells > 0 || q.nonManifoldFaces > 0) return true;
+  for (const auto& n : mesh.neighbors())
+    if (n[0] >= 0 && n[0] == n[1] && n[1] == n[2] && n[2] == n[3]) return true;
+  return false;
+}
+
 std::string cellList(const std::vector<std::uint32_t>& cells) {
   std::string s;
   for (auto c : cells) appendItem(s, std::to_string(c));
@@ -153,7 +168,7 @@ void checkOnly(TetMesh& mesh, const std::string& where) {
                                cellList(nm.firstCells) +
                                "); overlapping cells: visibility ordering is not exact there");
   }
-  if (const auto [n, pair] = duplicateCells(mesh.tets); n > 0)
+  if (const auto [n, pair] = mayHaveDuplicateCells(mesh) ? duplicateCells(mesh.tets) : DuplicateCount{}; n > 0)
     mesh.readerNotes.push_back("warning: " + plural(n, "cell has", "cells have") +
                                " the same vertices as an earlier cell (first: cell " +
                                std::to_string(pair.first) + " = cell " + std::to_string(pair.second) +

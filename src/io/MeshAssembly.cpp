@@ -45,10 +45,11 @@ TetMesh assemble(std::vector<Piece>& pieces, const std::string& path, const std:
     Piece& p = pieces[b];
     const auto base = static_cast<std::uint32_t>(sharedPoints ? 0 : world.size());
     if (b == 0 || !sharedPoints) {
-      world.insert(world.end(), p.world.begin(), p.world.end());
       if (b == 0) {
+        world = std::move(p.world);
         mesh.arrays = std::move(p.arrays);
       } else {
+        world.insert(world.end(), p.world.begin(), p.world.end());
         if (p.arrays.size() != mesh.arrays.size())
           throw Error("readMesh: " + path + ": block " + std::to_string(b) +
                       " has a different set of point arrays than block 0");
@@ -61,9 +62,14 @@ TetMesh assemble(std::vector<Piece>& pieces, const std::string& path, const std:
                   std::to_string(p.world.size()) + " points, block 0 has " +
                   std::to_string(world.size()));
     }
-    for (auto t : p.tets) {
-      for (auto& v : t) v += base;
-      mesh.tets.push_back(t);
+    if (b == 0) {
+      mesh.tets = std::move(p.tets);  // base 0: nothing to shift
+    } else {
+      mesh.tets.reserve(mesh.tets.size() + p.tets.size());
+      for (auto t : p.tets) {
+        for (auto& v : t) v += base;
+        mesh.tets.push_back(t);
+      }
     }
     for (const auto& [type, n] : p.cellTypes) cellTypes[type] += n;
     splitCells += p.splitCells;

@@ -22,6 +22,12 @@ struct FrameStats {
       if (c.first == name) { c.second = value; return; }
     counters.emplace_back(std::move(name), value);
   }
+  // The counter's value, or `missing` when the renderer did not set it.
+  double counter(const std::string& name, double missing = -1) const {
+    for (const auto& c : counters)
+      if (c.first == name) return c.second;
+    return missing;
+  }
   double total() const {
     double t = 0;
     for (const auto& p : phases) t += p.second;
