@@ -2,7 +2,7 @@
 // ParaView collections (.pvd) without an XML library: a small tag scanner that counts
 // lines, so every error names the line ("pvd: run.pvd: line 7: ..."), and parsePvd() on
 // top of it. The scanner also reads the XML header of a .vtu for the scalar fast path
-// (io/VtuScalarBlock.h).
+// (io/VtuAppendedData.h).
 #include <map>
 #include <string>
 #include <vector>

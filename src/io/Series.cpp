@@ -13,7 +13,7 @@
 #include "core/Hash.h"
 #include "core/JoinNames.h"
 #include "io/NumberFormat.h"
-#include "io/VtuScalarBlock.h"
+#include "io/VtuAppendedData.h"
 
 namespace ptvr {
 

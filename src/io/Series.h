@@ -15,7 +15,7 @@
 // Same topology is the common case: loadStep(k) then returns only the scalars. For .vtu
 // steps whose Points and Cells blocks are stored byte for byte as in the base's file (the
 // same writer wrote the same mesh), only the scalar block is decoded (zlib or raw,
-// appended, little-endian: io/VtuScalarBlock.h); anything else goes through readMesh. A step's
+// appended, little-endian: io/VtuAppendedData.h); anything else goes through readMesh. A step's
 // topology equals the base's when the vertex and cell counts, the origin, and every
 // position and cell are identical (TopologyKey says so cheaply: counts and 64-bit
 // hashes; equality is confirmed against the base bytes). The base is the first step

@@ -10,13 +10,15 @@
 
 #include "io/InputChecks.h"
 #include "io/MeshAssembly.h"
+#include "io/MappedFile.h"
 #include "io/MeshFormats.h"
 #include "io/NumberFormat.h"
 #include "io/VtkCapture.h"
+#include "io/VtuAppendedReader.h"
 
 namespace ptvr::io {
 
-TetMesh readVtu(const std::string& path, const ReadOptions& options) {
+TetMesh readVtuWithVtk(const std::string& path, const ReadOptions& options) {
   noTimeSteps(path, options);
   VtkCapture capture;
   vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -66,6 +68,28 @@ TetMesh readVtu(const std::string& path, const ReadOptions& options) {
   checkRequestedArrays(mesh, options, available);
   noteFirstArrayOnly(mesh, options, available, how);
   addWarnings(capture, mesh);
+  return mesh;
+}
+
+TetMesh readVtu(const std::string& path, const ReadOptions& options) {
+  noTimeSteps(path, options);
+  std::string declined = "the file cannot be mapped";
+  {
+    const MappedFile file(path);
+    if (file.ok()) {
+      VtuFastRead fast = readVtuAppended(file.bytes(), path, options);
+      if (fast.mesh) {
+        fast.mesh->readerNotes.push_back("decoder: ptvr's own (appended raw data" +
+                                         std::string(file.bytes().find("compressor=\"vtkZLib") != std::string_view::npos
+                                                         ? ", zlib" : "") + ")");
+        return std::move(*fast.mesh);
+      }
+      declined = fast.declined;
+    }
+  }
+  TetMesh mesh = readVtuWithVtk(path, options);
+  mesh.readerNotes.push_back("decoder: VTK (ptvr's own reads appended raw data of tetrahedra; this file has " +
+                             declined + ")");
   return mesh;
 }
 

@@ -1,6 +1,6 @@
 // io/Series: .pvd, numbered and array-glob series, topology detection, missing and
 // corrupt steps. Its parts have their own tests beside this one (PvdScannerTest.cpp,
-// FilePatternTest.cpp, VtuScalarBlockTest.cpp) and tests/core/GlobTest.cpp.
+// FilePatternTest.cpp, VtuAppendedDataTest.cpp) and tests/core/GlobTest.cpp.
 #include <filesystem>
 #include <fstream>
 #include <iterator>

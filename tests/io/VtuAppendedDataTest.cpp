@@ -1,6 +1,6 @@
-// io/VtuScalarBlock: the .vtu scalar fast path of a series reads what writeVtu wrote, bit
+// io/VtuAppendedData: the .vtu scalar fast path of a series reads what writeVtu wrote, bit
 // for bit as readMesh does, and says nullopt rather than guess on anything else.
-#include "io/VtuScalarBlock.h"
+#include "io/VtuAppendedData.h"
 
 #include <string>
 #include <vector>
@@ -36,7 +36,7 @@ const io::VtuBlock* block(const io::VtuLayout& layout, const std::string& sectio
   return nullptr;
 }
 
-TEST(VtuScalarBlock, DecodesWhatReadMeshReads) {
+TEST(VtuAppendedData, DecodesWhatReadMeshReads) {
   const std::string path = written(twoTets(0.125f), "two.vtu");
   const auto bytes = io::readFileBytes(path);
   ASSERT_TRUE(bytes);
@@ -54,7 +54,7 @@ TEST(VtuScalarBlock, DecodesWhatReadMeshReads) {
   }
 }
 
-TEST(VtuScalarBlock, StoredTopologyTellsMeshesApart) {
+TEST(VtuAppendedData, StoredTopologyTellsMeshesApart) {
   auto topology = [](const std::string& path) {
     const auto bytes = io::readFileBytes(path);
     const auto layout = io::parseVtuLayout(*bytes);
@@ -66,7 +66,7 @@ TEST(VtuScalarBlock, StoredTopologyTellsMeshesApart) {
   EXPECT_NE(topology(written(twoTets(0, 2.0), "c.vtu")), a);       // a moved vertex
 }
 
-TEST(VtuScalarBlock, AnythingElseIsNullopt) {
+TEST(VtuAppendedData, AnythingElseIsNullopt) {
   EXPECT_FALSE(io::readFileBytes((test::scratchDir() / "missing.vtu").string()));
   EXPECT_FALSE(io::parseVtuLayout("<VTKFile type=\"UnstructuredGrid\"><Piece/></VTKFile>"));  // no appended data
   const auto bytes = io::readFileBytes(written(twoTets(0), "cut.vtu"));
