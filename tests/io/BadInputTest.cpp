@@ -9,6 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <type_traits>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -49,6 +53,39 @@ std::string vtu(int np, int nc, const std::string& points, const std::string& co
          "</Cells></Piece></UnstructuredGrid></VTKFile>\n";
 }
 const std::string kTetPoints = "0 0 0 1 0 0 0 1 0 0 0 1";
+
+// The same file with its arrays as appended raw data, the layout VTK's writers use by
+// default, which ptvr's own decoder reads (io/VtuAppendedReader.h) before VTK would.
+std::string vtuAppended(int np, int nc, const std::string& points, const std::string& conn,
+                        const std::string& offsets, const std::string& types, const std::string& s) {
+  std::string blob, arrays;
+  auto block = [&](const std::string& tag, auto sample, const std::string& text) {
+    using T = decltype(sample);
+    std::string bytes;
+    std::istringstream in(text);
+    for (std::string word; in >> word;) {
+      const T v = std::is_floating_point_v<T> ? T(std::strtod(word.c_str(), nullptr)) : T(std::stoll(word));
+      bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    const auto size = static_cast<std::uint32_t>(bytes.size());
+    arrays += tag + " format=\"appended\" offset=\"" + std::to_string(blob.size()) + "\"/>\n";
+    blob.append(reinterpret_cast<const char*>(&size), sizeof size).append(bytes);
+  };
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"LittleEndian\" header_type=\"UInt32\">\n<UnstructuredGrid><Piece NumberOfPoints=\"" +
+                    std::to_string(np) + "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n";
+  block("<DataArray type=\"Float32\" Name=\"s\"", float{}, s);
+  xml += "<PointData Scalars=\"s\">" + arrays + "</PointData>\n";
+  arrays.clear();
+  block("<DataArray type=\"Float64\" NumberOfComponents=\"3\"", double{}, points);
+  xml += "<Points>" + arrays + "</Points>\n";
+  arrays.clear();
+  block("<DataArray type=\"Int64\" Name=\"connectivity\"", std::int64_t{}, conn);
+  block("<DataArray type=\"Int64\" Name=\"offsets\"", std::int64_t{}, offsets);
+  block("<DataArray type=\"UInt8\" Name=\"types\"", std::uint8_t{}, types);
+  xml += "<Cells>" + arrays + "</Cells>\n</Piece></UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+  return xml + blob + "\n</AppendedData>\n</VTKFile>\n";
+}
 
 std::string legacy(const std::string& body) {
   return "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET UNSTRUCTURED_GRID\n" + body;
@@ -126,6 +163,20 @@ std::vector<Hostile> errorCases() {
       {"triangle_cell.vtu", vtu(4, 1, kTetPoints, "0 1 2", "3", "5", "0 1 2 3"), {"1 triangle", "first: cell 0"}},
       {"no_cells.vtu", vtu(4, 0, kTetPoints, "", "", "", "0 1 2 3"), {"no cells"}},
       {"no_points.vtu", vtu(0, 0, "", "", "", "", ""), {"holds no"}},
+      // The same through ptvr's own decoder (appended raw data): the same messages.
+      {"appended_index_out_of_range.vtu", vtuAppended(4, 1, kTetPoints, "0 1 2 7", "4", "10", "0 1 2 3"),
+       {"cell 0 has vertex 7"}},
+      {"appended_negative_index.vtu", vtuAppended(4, 1, kTetPoints, "0 1 -2 3", "4", "10", "0 1 2 3"),
+       {"cell 0 has vertex -2"}},
+      {"appended_too_few_scalars.vtu", vtuAppended(4, 1, kTetPoints, "0 1 2 3", "4", "10", "0 1"),
+       {"VTK could not read the file"}},
+      {"appended_nan_scalar.vtu", vtuAppended(4, 1, kTetPoints, "0 1 2 3", "4", "10", "0 nan 2 3"), {"vertex 1"}},
+      {"appended_nan_point.vtu", vtuAppended(4, 1, "0 0 0 1 nan 0 0 1 0 0 0 1", "0 1 2 3", "4", "10", "0 1 2 3"),
+       {"vertex 1"}},
+      {"appended_triangle_cell.vtu", vtuAppended(4, 1, kTetPoints, "0 1 2", "3", "5", "0 1 2 3"),
+       {"1 triangle", "first: cell 0"}},
+      {"appended_no_cells.vtu", vtuAppended(4, 0, kTetPoints, "", "", "", "0 1 2 3"), {"no cells"}},
+      {"appended_truncated.vtu", vtuAppended(4, 1, kTetPoints, "0 1 2 3", "4", "10", "0 1 2 3").substr(0, 700), {}},
       {"huge_count.vtu", vtu(100000000, 1, kTetPoints, "0 1 2 3", "4", "10", "0 1 2 3"),
        {"NumberOfPoints=\"100000000\" asks for 300000000 values", "corrupt or hostile header"}},
       // --- VTK legacy (.vtk) ------------------------------------------------------------
@@ -192,6 +243,8 @@ std::vector<Quirk> quirkCases() {
        "warning: 1 face is shared by more than two cells (first: cells 0, 1, 2)"},
       {"duplicate_cell.vtu", vtu(4, 2, kTetPoints, "0 1 2 3 3 2 1 0", "4 8", "10 10", "0 1 2 3"),
        "warning: 1 cell has the same vertices as an earlier cell (first: cell 1 = cell 0)"},
+      {"appended_duplicate_cell.vtu", vtuAppended(4, 2, kTetPoints, "0 1 2 3 3 2 1 0", "4 8", "10 10", "0 1 2 3"),
+       "warning: 1 cell has the same vertices as an earlier cell (first: cell 1 = cell 0)"},
       {"repeated_vertex.inp", kUcdHead + "1 1 tet 1 2 2 4\n", "1 cell repeats a vertex"},
   };
 }
@@ -211,6 +264,9 @@ TEST(BadInputTest, QuirksThatRenderAreWarningsInInfo) {
     TetMesh mesh;
     ASSERT_NO_THROW(mesh = readMesh(path));
     EXPECT_TRUE(hasNote(mesh, c.note)) << notes(mesh);
+    if (std::string_view(c.file).starts_with("appended_")) {
+      EXPECT_TRUE(hasNote(mesh, "decoder: ptvr's own")) << notes(mesh);
+    }
     EXPECT_NE(describeMesh(mesh).find(c.note), std::string::npos) << describeMesh(mesh);
   }
 }
