@@ -17,7 +17,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PTVR_FUZZ_BUILD:-$root/build/fuzz}"
-targets_all=(off ucd tf pvd iso scene)
+targets_all=(off ucd vtu tf pvd iso scene)
 target="${1:-all}"
 seconds="${2:-60}"
 

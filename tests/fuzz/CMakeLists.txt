@@ -6,7 +6,7 @@
 #   (build/fuzz) with -fsanitize=fuzzer-no-link,address,undefined in CMAKE_CXX_FLAGS.
 option(PTVR_FUZZ "Build the libFuzzer targets (clang only; see tools/fuzz.sh)" OFF)
 
-set(ptvr_fuzz_targets off ucd tf pvd iso scene)
+set(ptvr_fuzz_targets off ucd vtu tf pvd iso scene)
 # SceneFile.cpp is compiled in rather than linking ptvr_bench, which would pull in every
 # renderer and GL: the scene parser needs only the option layer (ptvr_scene) and io.
 add_library(ptvr_fuzz_entries STATIC FuzzEntries.cpp "${PROJECT_SOURCE_DIR}/src/bench/SceneFile.cpp")

@@ -11,6 +11,7 @@
 #include "io/OffReader.h"
 #include "io/Series.h"
 #include "io/TransferFunctionFile.h"
+#include "io/VtuAppendedReader.h"
 #include "scene/IsoOptionText.h"
 
 namespace ptvr::fuzz {
@@ -47,6 +48,26 @@ void runUcd(std::string_view data) {
   });
 }
 
+// The .vtu fast path on hostile bytes: a file it accepts must come out a mesh that
+// finishMesh() takes or refuses with an Error; whatever it declines goes to VTK, which is
+// not fuzzed here (VTK's reader is not ours to harden).
+void runVtu(std::string_view data) {
+  for (bool sanitize : {false, true}) {
+    ReadOptions options;
+    options.sanitize = sanitize;
+    io::VtuFastRead read = io::readVtuAppended(data, "fuzz.vtu", options);
+    if (!read.mesh) {
+      if (read.declined.empty()) throw std::logic_error("fuzz vtu: declined without a reason");
+      continue;
+    }
+    try {
+      io::finishMesh(*read.mesh, options, "fuzz");
+      exercise(*read.mesh);
+    } catch (const Error&) {
+    }
+  }
+}
+
 void runTf(std::string_view data) {
   TransferFunction tf = parseParaViewPreset(std::string(data), "fuzz.json");
   double sum = 0;
@@ -80,6 +101,7 @@ const std::vector<Target>& targets() {
   static const std::vector<Target> kTargets = {
       {"off", "tetrahedral .off reader (io::parseOffText + finishMesh, with and without --sanitize)", runOff},
       {"ucd", "ASCII AVS UCD reader (io::parseAvsUcdAsciiText + finishMesh, both modes)", runUcd},
+      {"vtu", "appended-data .vtu fast path (io::readVtuAppended + finishMesh, both modes)", runVtu},
       {"tf", "ParaView transfer-function JSON (parseParaViewPreset)", runTf},
       {"pvd", "ParaView .pvd series list (parsePvd)", runPvd},
       {"iso", "--iso and --light parsers (parseIsoSurfaces, parseLight)", runIso},
