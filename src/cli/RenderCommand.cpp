@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "image/ImageIO.h"
+#include "render/Counters.h"
 #include "scene/ViewArgs.h"
 #include "sort/Sorter.h"
 
@@ -53,6 +55,13 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
     else
       os << std::setprecision(6) << std::defaultfloat << v << std::fixed << "\n";
   }
+  os.unsetf(std::ios::floatfield);
+  // Per tetrahedron: what the mesh holds on the host (derived data included) and what the
+  // renderer holds on the GPU (its "gpu bytes": mesh, order, tables and framebuffer).
+  const double cells = double(std::max<std::size_t>(1, scene.mesh->cellCount()));
+  os << "  bytes per tet: host " << std::setprecision(1) << std::fixed << double(scene.mesh->hostBytes()) / cells;
+  if (const double gpu = stats.counter(counter::kGpuBytes); gpu >= 0) os << ", gpu " << gpu / cells;
+  os << "\n";
   os.unsetf(std::ios::floatfield);
   for (const auto& n : stats.notes) os << "  note: " << n << "\n";
   // What the reader did, e.g. "point arrays loaded: 1 of 7 (...)" (render reads only the
