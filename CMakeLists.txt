@@ -25,9 +25,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-# pkg-config rather than OpenImageIO's CMake package: the latter drags in opencv and the
-# oiio command-line tools on Debian 12.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Image files through libpng and OpenEXR themselves, not OpenImageIO: on Debian 12
+# OpenImageIO loads ~250 shared libraries (opencv, ffmpeg, gdal...), which cost every ptvr
+# process ~0.3 s of CPU before main() (measured; see bench/README.md, "Start-up").
+find_package(PNG REQUIRED)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 if(PTVR_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

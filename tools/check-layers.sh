@@ -57,7 +57,7 @@ FILE_MODULES=()
 GL_MODULES="gl sort/gl"
 GL_FREE="core io image culling integration sort render scene reference play bench"
 GL_HEADERS='<(GL|EGL|GLES[0-9]*|GLFW|KHR)/|<(GL/)?osmesa\.h>'
-CORE_FORBIDDEN='<(nlohmann|vtk|CLI|OpenImageIO|imgui)[/.]|"ptvr_(presets|shaders)\.h"'
+CORE_FORBIDDEN='<(nlohmann|vtk|CLI|OpenEXR|png|imgui)[/.]|"ptvr_(presets|shaders)\.h"'
 
 declare -A rank=()
 for i in "${!LAYERS[@]}"; do

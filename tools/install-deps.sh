@@ -16,8 +16,8 @@ packages=(
   zlib1g-dev
   # transfer-function presets and bench scenes (JSON), command-line parsing
   nlohmann-json3-dev libcli11-dev
-  # images (PNG, EXR)
-  libopenimageio-dev
+  # images: PNG and OpenEXR through their own libraries (start-up cost: README)
+  libpng-dev libopenexr-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # viewer panel and its headless test

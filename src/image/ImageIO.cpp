@@ -1,18 +1,21 @@
 #include "image/ImageIO.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <memory>
+#include <fstream>
+#include <cstdint>
 #include <system_error>
 #include <vector>
 
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include "core/Error.h"
 #include "core/TempFileGuard.h"
+#include "image/ExrFile.h"
+#include "image/PngFile.h"
 
 namespace ptvr {
 
@@ -30,16 +33,6 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-void writeWithOiio(const std::string& file, const OIIO::ImageSpec& spec, const void* data,
-                   const std::string& path) {
-  auto out = OIIO::ImageOutput::create(file);
-  if (!out) throw Error("writeImage: " + path + ": " + OIIO::geterror());
-  if (!out->open(file, spec) || !out->write_image(spec.format, data) || !out->close()) {
-    std::string msg = out->geterror();
-    throw Error("writeImage: " + path + ": " + (msg.empty() ? OIIO::geterror() : msg));
-  }
-}
-
 }  // namespace
 
 void writeImage(const ImageRGBA& img, const std::string& path, glm::vec3 background) {
@@ -51,23 +44,19 @@ void writeImage(const ImageRGBA& img, const std::string& path, glm::vec3 backgro
       img.pixels.size() != std::size_t(img.width) * std::size_t(img.height) * 4)
     throw Error("writeImage: " + path + ": image is empty or its pixel count does not match " +
                 std::to_string(img.width) + "x" + std::to_string(img.height));
-  // Keep the extension last so that OIIO picks the format from the temporary's name.
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + ext;
   const TempFileGuard guard(tmp);  // a signal while writing removes the temporary
   try {
     if (ext == ".png") {
-      std::vector<unsigned char> rgb(std::size_t(img.width) * std::size_t(img.height) * 3);
+      std::vector<std::uint8_t> rgb(std::size_t(img.width) * std::size_t(img.height) * 3);
       for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) {
         const float* p = &img.pixels[i * 4];
         const float keep = 1.f - p[3];
         for (int c = 0; c < 3; ++c) rgb[i * 3 + std::size_t(c)] = quantize8(p[c] + keep * background[c]);
       }
-      OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::UINT8);
-      writeWithOiio(tmp, spec, rgb.data(), path);
+      png::writeRgb8(tmp, img.width, img.height, rgb, path);
     } else {
-      OIIO::ImageSpec spec(img.width, img.height, 4, OIIO::TypeDesc::FLOAT);
-      spec.alpha_channel = 3;
-      writeWithOiio(tmp, spec, img.pixels.data(), path);
+      exr::writeRgbaFloat(tmp, img.width, img.height, img.pixels, path);
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
@@ -79,23 +68,38 @@ void writeImage(const ImageRGBA& img, const std::string& path, glm::vec3 backgro
   }
 }
 
-ImageRGBA readImage(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error("readImage: " + path + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int nc = spec.nchannels;
-  if (nc < 1 || spec.width < 1 || spec.height < 1)
-    throw Error("readImage: " + path + ": no pixels");
-  std::vector<float> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(nc));
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, raw.data()))
-    throw Error("readImage: " + path + ": " + in->geterror());
-  in->close();
+namespace {
 
-  ImageRGBA img(spec.width, spec.height);
+// The format from the file's first bytes (its magic number), not its name.
+enum class Kind { png, exr, unknown };
+Kind sniff(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error("readImage: " + path + ": cannot open: " + std::strerror(errno));
+  unsigned char m[4] = {0, 0, 0, 0};
+  f.read(reinterpret_cast<char*>(m), 4);
+  if (m[0] == 0x89 && m[1] == 'P' && m[2] == 'N' && m[3] == 'G') return Kind::png;
+  if (m[0] == 0x76 && m[1] == 0x2f && m[2] == 0x31 && m[3] == 0x01) return Kind::exr;
+  return Kind::unknown;
+}
+
+}  // namespace
+
+ImageRGBA readImage(const std::string& path) {
+  const Kind kind = sniff(path);
+  if (kind == Kind::exr) {
+    exr::Pixels e = exr::read(path);
+    ImageRGBA img(e.width, e.height);
+    img.pixels = std::move(e.rgba);
+    return img;
+  }
+  if (kind != Kind::png) throw Error("readImage: " + path + ": neither a PNG nor an OpenEXR file");
+  const png::Pixels p = png::read(path);
+  ImageRGBA img(p.width, p.height);
+  const int nc = p.channels;
   const bool grey = nc < 3;
-  const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 4 || nc == 2 ? nc - 1 : -1);
-  for (std::size_t i = 0, n = std::size_t(spec.width) * std::size_t(spec.height); i < n; ++i) {
-    const float* s = &raw[i * std::size_t(nc)];
+  const int alpha = nc == 4 || nc == 2 ? nc - 1 : -1;
+  for (std::size_t i = 0, n = std::size_t(p.width) * std::size_t(p.height); i < n; ++i) {
+    const float* s = &p.values[i * std::size_t(nc)];
     float* d = &img.pixels[i * 4];
     for (int c = 0; c < 3; ++c) d[c] = grey ? s[0] : s[c];
     d[3] = alpha >= 0 ? s[alpha] : 1.f;

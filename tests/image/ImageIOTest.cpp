@@ -134,5 +134,24 @@ TEST(ImageIOTest, ReadingAMissingOrBrokenFileNamesIt) {
   }
 }
 
+// A file cut short (a full disk, a copy interrupted) is an error naming it, from libpng
+// or OpenEXR, never a crash or an image of garbage.
+TEST(ImageIOTest, ATruncatedFileIsAnErrorNamingIt) {
+  ImageRGBA img(37, 23);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float((i * 7919) % 256) / 255.f;
+  for (const char* name : {"cut.png", "cut.exr"}) {
+    SCOPED_TRACE(name);
+    const auto path = outDir() / name;
+    writeImage(img, path.string());
+    std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+    try {
+      readImage(path.string());
+      FAIL() << "read a truncated file";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ptvr
