@@ -120,6 +120,11 @@ std::string cellList(const std::vector<std::uint32_t>& cells) {
 // A vertex whose coordinate or value is not finite: "vertex 7 has a non-finite value in
 // point array 'p' (nan)" for messages; "" when the vertex is fine.
 std::string nonFiniteReason(const TetMesh& mesh, std::uint32_t v) {
+  // The common case first, without a stream: constructing one per vertex cost more than
+  // the whole adjacency build on a 1M-tet mesh.
+  bool fine = finite3(mesh.positions[v]);
+  for (const auto& a : mesh.arrays) fine = fine && (v >= a.values.size() || std::isfinite(a.values[v]));
+  if (fine) return {};
   std::ostringstream os;
   if (!finite3(mesh.positions[v])) {
     os << "vertex " << v << " has a non-finite coordinate (or one too large for a float offset "

@@ -54,25 +54,30 @@ std::optional<std::string> note(const TetMesh& mesh, const std::string& key) {
 
 std::vector<std::uint32_t> coincidentVertexGroups(const TetMesh& mesh, std::span<const char> skip) {
   const std::size_t n = mesh.vertexCount();
-  std::vector<std::uint32_t> order;
+  // Sort by position (the positions copied beside their ids, so the sort reads memory in
+  // order instead of gathering from the mesh); runs of equal positions are coincident,
+  // mapped to their first id.
+  struct Keyed {
+    float x, y, z;
+    std::uint32_t v;
+    bool samePlace(const Keyed& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  std::vector<Keyed> order;
   order.reserve(n);
   for (std::uint32_t v = 0; v < n; ++v)
-    if (skip.empty() || !skip[v]) order.push_back(v);
-  auto key = [&](std::uint32_t v) {
-    const auto& p = mesh.positions[v];
-    return std::array<float, 3>{p.x, p.y, p.z};
-  };
-  // Sort by position; runs of equal positions are coincident, mapped to their first id.
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto ka = key(a), kb = key(b);
-    return ka != kb ? ka < kb : a < b;
+    if (skip.empty() || !skip[v]) order.push_back({mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z, v});
+  std::sort(order.begin(), order.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    if (a.z != b.z) return a.z < b.z;
+    return a.v < b.v;
   });
   std::vector<std::uint32_t> rep(n);
   std::iota(rep.begin(), rep.end(), 0u);
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;
-    while (j < order.size() && key(order[j]) == key(order[i])) ++j;
-    for (std::size_t k = i; k < j; ++k) rep[order[k]] = order[i];
+    while (j < order.size() && order[j].samePlace(order[i])) ++j;
+    for (std::size_t k = i; k < j; ++k) rep[order[k].v] = order[i].v;
     i = j;
   }
   return rep;
