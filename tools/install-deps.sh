@@ -12,8 +12,8 @@ packages=(
   libglfw3-dev libglm-dev
   # mesh files (VTK 9: XML/legacy/AVS UCD/PLOT3D/Exodus readers, triangulation)
   libvtk9-dev
-  # time series: a .vtu step's scalar block is inflated directly when only it changed
-  zlib1g-dev
+  # .vtu appended data (meshes, and a series step's scalars) inflated by ptvr itself
+  libdeflate-dev
   # transfer-function presets and bench scenes (JSON), command-line parsing
   nlohmann-json3-dev libcli11-dev
   # images: PNG and OpenEXR through their own libraries (start-up cost: README)

@@ -11,12 +11,12 @@ target_link_libraries(ptvr_io
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOLegacy
     VTK::IOGeometry VTK::IOParallel VTK::IOExodus VTK::exodusII VTK::FiltersGeneral)
 target_sources(ptvr_io PRIVATE Series.cpp PvdScanner.cpp FilePattern.cpp)
-# VtuAppendedData decodes .vtu appended data itself (zlib, blocks inflated in parallel):
+# VtuAppendedData decodes .vtu appended data itself (zlib streams inflated by libdeflate,
+# blocks in parallel):
 # whole meshes (VtuAppendedReader, the .vtu reader's fast path) and a series step's
 # scalar block when its topology is stored as the base step's.
 target_sources(ptvr_io PRIVATE VtuAppendedData.cpp VtuAppendedReader.cpp MappedFile.cpp)
-find_package(ZLIB REQUIRED)
-target_link_libraries(ptvr_io PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
+target_link_libraries(ptvr_io PRIVATE PkgConfig::LIBDEFLATE OpenMP::OpenMP_CXX)
 
 # Transfer functions from ParaView preset JSON, and the presets shipped inside ptvr
 # (presets/*.json, embedded at build time).

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <exception>
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include "io/PvdScanner.h"
 
@@ -168,16 +168,25 @@ std::optional<DecodedBlock> decodeBlock(const VtuLayout& layout, const VtuBlock&
   for (std::uint64_t i = 0; i < n; ++i)
     from[i + 1] = from[i] + headerWord(bytes, b.begin + (3 + i) * word, layout.header64);
   std::atomic<bool> ok{true};
-  // Each compressed block inflates into its own part of `raw`: independent, so in parallel.
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    const bool last = std::uint64_t(i) + 1 == n;
-    const uLongf want = uLongf(last && lastSize ? lastSize : blockSize);
-    uLongf len = want;
-    if (uncompress(reinterpret_cast<Bytef*>(raw + std::uint64_t(i) * blockSize), &len,
-                   reinterpret_cast<const Bytef*>(bytes.data() + from[i]), uLong(from[i + 1] - from[i])) != Z_OK ||
-        len != want)
-      ok = false;
+  // Each compressed block inflates into its own part of `raw`: independent, so in parallel,
+  // through libdeflate (whole-buffer zlib streams, the Adler-32 checked, about twice as
+  // fast as zlib's inflate here), one decompressor per thread.
+#pragma omp parallel
+  {
+    libdeflate_decompressor* d = libdeflate_alloc_decompressor();
+    if (!d) ok = false;
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+      if (!d) continue;
+      const bool last = std::uint64_t(i) + 1 == n;
+      const std::size_t want = std::size_t(last && lastSize ? lastSize : blockSize);
+      std::size_t len = 0;
+      if (libdeflate_zlib_decompress(d, bytes.data() + from[i], std::size_t(from[i + 1] - from[i]),
+                                     raw + std::uint64_t(i) * blockSize, want, &len) != LIBDEFLATE_SUCCESS ||
+          len != want)
+        ok = false;
+    }
+    if (d) libdeflate_free_decompressor(d);
   }
   if (!ok) return std::nullopt;
   out.data = std::string_view(raw, total);
