@@ -72,11 +72,26 @@ def gl_renderer(win):
     return ""
 
 
+def import_vtk():
+    """Only the modules this script uses, not vtkmodules.all (which loads every module's
+    library): the whole-process time is then what a lean VTK script pays."""
+    import types
+    from vtkmodules import vtkCommonCore, vtkCommonDataModel, vtkIOImage, vtkIOLegacy, vtkIOXML, vtkRenderingCore
+    from vtkmodules import vtkRenderingOpenGL2, vtkRenderingVolume, vtkRenderingVolumeOpenGL2  # noqa: F401 (factories)
+    vtk = types.SimpleNamespace()
+    for module in (vtkCommonCore, vtkCommonDataModel, vtkIOImage, vtkIOLegacy, vtkIOXML, vtkRenderingCore,
+                   vtkRenderingVolume, vtkRenderingVolumeOpenGL2):
+        for name in dir(module):
+            if name.startswith("vtk"):
+                setattr(vtk, name, getattr(module, name))
+    return vtk
+
+
 def main():
     args = parse_args()
     if not os.environ.get("DISPLAY"):  # headless, as ptvr runs: EGL rather than X
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-    import vtkmodules.all as vtk  # imported here so --help works without VTK
+    vtk = import_vtk()  # here, so that --help works without VTK
 
     t = time.perf_counter()
     legacy = args.mesh.endswith(".vtk")
@@ -138,6 +153,7 @@ def main():
         t = time.perf_counter()
         grab = vtk.vtkWindowToImageFilter()
         grab.SetInput(win)
+        grab.ShouldRerenderOff()  # the last frame as drawn: writing it costs no extra render
         grab.ReadFrontBufferOff()
         grab.Update()
         writer = vtk.vtkPNGWriter()
