@@ -25,15 +25,8 @@ SeriesOptions wave() {
 using test::scratchDir;
 using test::writeSeries;
 using test::writeText;
+using test::errorOf;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(Series, PvdSameTopologyGivesScalarsOnly) {
   const auto dir = scratchDir();

@@ -38,6 +38,8 @@
 namespace ptvr {
 namespace {
 
+using test::errorOf;
+
 struct GridSpec {
   bool floatPoints = false;    // Float32 instead of Float64 coordinates
   bool stringFirst = false;    // a string array before the numeric ones
@@ -222,17 +224,8 @@ TEST(VtuAppendedReader, DeclinesWhatItDoesNotHandleAndVtkReadsIt) {
   expectSameMesh(*fast.mesh, io::readVtuWithVtk(path, {}), "string array not first");
 }
 
-// readMesh's message, and the one readMesh gave before the decoder existed (VTK's
-// reader, then the same finishMesh).
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
+// The message readMesh gave before the decoder existed (VTK's reader, then the same
+// finishMesh), to compare with readMesh's own (test::errorOf).
 std::string vtkPathError(const std::string& path, const ReadOptions& o) {
   return errorOf([&] {
     TetMesh m = io::readVtuWithVtk(path, o);
