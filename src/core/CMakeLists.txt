@@ -1,7 +1,8 @@
 # GL-free, VTK-free core: the mesh model, camera, transfer function and image type.
 # Parsers of files and option text live above it (io/TransferFunctionFile for presets,
 # scene/IsoOptionText for --iso and --light); ptvr_forbid_links keeps it that way.
-add_library(ptvr_core STATIC TetMesh.cpp Camera.cpp TransferFunction.cpp
+add_library(ptvr_core STATIC TetMesh.cpp Camera.cpp TransferFunction.cpp ColorConversion.cpp Ciede2000.cpp
+  TransferFunctionNodes.cpp
   VertexGradients.cpp IsoSurface.cpp Glob.cpp)
 target_include_directories(ptvr_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_core PUBLIC glm::glm PRIVATE ptvr_warnings)

@@ -9,6 +9,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "core/Ciede2000.h"
+#include "core/ColorConversion.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
 
@@ -16,87 +18,13 @@ namespace ptvr {
 
 namespace {
 
+using color::hsvToRgb;
+using color::labToRgb;
+using color::rgbToHsv;
+using color::rgbToLab;
+
 bool finite3(const glm::dvec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-// --- colour spaces, with the constants of vtkMath (sRGB, D65 white) ------------------
-
-glm::dvec3 rgbToXyz(glm::dvec3 c) {
-  for (int k = 0; k < 3; ++k)
-    c[k] = c[k] > 0.04045 ? std::pow((c[k] + 0.055) / 1.055, 2.4) : c[k] / 12.92;
-  return {c.r * 0.4124 + c.g * 0.3576 + c.b * 0.1805, c.r * 0.2126 + c.g * 0.7152 + c.b * 0.0722,
-          c.r * 0.0193 + c.g * 0.1192 + c.b * 0.9505};
-}
-
-glm::dvec3 xyzToRgb(const glm::dvec3& x) {
-  glm::dvec3 c{x[0] * 3.2406 + x[1] * -1.5372 + x[2] * -0.4986,
-               x[0] * -0.9689 + x[1] * 1.8758 + x[2] * 0.0415,
-               x[0] * 0.0557 + x[1] * -0.2040 + x[2] * 1.0570};
-  for (int k = 0; k < 3; ++k)
-    c[k] = c[k] > 0.0031308 ? 1.055 * std::pow(c[k], 1.0 / 2.4) - 0.055 : 12.92 * c[k];
-  // Out of gamut: like vtkMath::XYZToRGB, scale down the brightest and clip negatives.
-  const double m = std::max({c.r, c.g, c.b});
-  if (m > 1.0) c /= m;
-  return glm::max(c, glm::dvec3(0.0));
-}
-
-constexpr glm::dvec3 kWhite{0.9505, 1.000, 1.089};
-
-glm::dvec3 xyzToLab(const glm::dvec3& x) {
-  glm::dvec3 v = x / kWhite;
-  for (int k = 0; k < 3; ++k)
-    v[k] = v[k] > 0.008856 ? std::cbrt(v[k]) : 7.787 * v[k] + 16.0 / 116.0;
-  return {116.0 * v.y - 16.0, 500.0 * (v.x - v.y), 200.0 * (v.y - v.z)};
-}
-
-glm::dvec3 labToXyz(const glm::dvec3& lab) {
-  const double y = (lab.x + 16.0) / 116.0;
-  glm::dvec3 v{lab.y / 500.0 + y, y, y - lab.z / 200.0};
-  for (int k = 0; k < 3; ++k) {
-    const double cube = v[k] * v[k] * v[k];
-    v[k] = cube > 0.008856 ? cube : (v[k] - 16.0 / 116.0) / 7.787;
-  }
-  return v * kWhite;
-}
-
-glm::dvec3 rgbToLab(const glm::dvec3& c) { return xyzToLab(rgbToXyz(c)); }
-glm::dvec3 labToRgb(const glm::dvec3& lab) { return xyzToRgb(labToXyz(lab)); }
-
-glm::dvec3 rgbToHsv(const glm::dvec3& c) {
-  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b});
-  const double s = mx > 0 ? (mx - mn) / mx : 0.0;
-  double h = 0;
-  if (s > 0) {
-    const double d = mx - mn;
-    if (c.r == mx)
-      h = (c.g - c.b) / d / 6.0;
-    else if (c.g == mx)
-      h = 1.0 / 3.0 + (c.b - c.r) / d / 6.0;
-    else
-      h = 2.0 / 3.0 + (c.r - c.g) / d / 6.0;
-    if (h < 0) h += 1.0;
-  }
-  return {h, s, mx};
-}
-
-glm::dvec3 hsvToRgb(const glm::dvec3& hsv) {
-  const double h = hsv.x, s = hsv.y, v = hsv.z;
-  constexpr double k6 = 1.0 / 6.0, k3 = 1.0 / 3.0, k23 = 2.0 / 3.0, k56 = 5.0 / 6.0;
-  glm::dvec3 c;
-  if (h > k6 && h <= k3)
-    c = {(k3 - h) / k6, 1, 0};
-  else if (h > k3 && h <= 0.5)
-    c = {0, 1, (h - k3) / k6};
-  else if (h > 0.5 && h <= k23)
-    c = {0, (k23 - h) / k6, 1};
-  else if (h > k23 && h <= k56)
-    c = {(h - k23) / k6, 0, 1};
-  else if (h > k56 && h <= 1.0)
-    c = {1, 0, (1.0 - h) / k6};
-  else
-    c = {1, h / k6, 0};
-  return (s * c + (1.0 - s)) * v;
 }
 
 // Moreland's Msh: magnitude, saturation (angle from the L axis), hue (angle in a-b).
@@ -112,12 +40,20 @@ glm::dvec3 mshToLab(const glm::dvec3& msh) {
           msh.x * std::sin(msh.y) * std::sin(msh.z)};
 }
 
-double angleDiff(double a, double b) {
+// a - b brought into [-π, π] (vtkColorTransferFunction's signed angle difference).
+double signedAngleDiff(double a, double b) {
   constexpr double pi = std::numbers::pi;
-  double d = std::abs(a - b);
-  while (d >= 2 * pi) d -= 2 * pi;
-  return d > pi ? 2 * pi - d : d;
+  double d = a - b;
+  if (d >= 0) {
+    while (d >= 2 * pi) d -= 2 * pi;
+    if (d > pi) d = 2 * pi - d;
+  } else {
+    while (d <= -2 * pi) d += 2 * pi;
+    if (d < -pi) d += 2 * pi;
+  }
+  return d;
 }
+double angleDiff(double a, double b) { return std::abs(signedAngleDiff(a, b)); }
 
 // The hue an unsaturated end takes so that the perceptual change stays even
 // (Moreland 2009, section 6, "adjusting the hue").
@@ -144,7 +80,10 @@ glm::dvec3 diverging(const glm::dvec3& a, const glm::dvec3& b, double t) {
     m1.z = adjustHue(m2, m1.x);
   else if (m2.y < 0.05 && m1.y > 0.05)
     m2.z = adjustHue(m1, m2.x);
-  return labToRgb(mshToLab((1 - t) * m1 + t * m2));
+  // The hue turns the short way, by the signed angle from m1's to m2's.
+  glm::dvec3 m = (1 - t) * m1 + t * m2;
+  m.z = m1.z + t * signedAngleDiff(m2.z, m1.z);
+  return labToRgb(mshToLab(m));
 }
 
 // --- piecewise-linear channels ---------------------------------------------------------
@@ -220,10 +159,11 @@ glm::dvec3 TransferFunction::interpolateColor(ColorSpace space, const glm::dvec3
       return t > 0 ? b : a;  // VTK's Step: the right node's colour inside the piece
     case ColorSpace::Lab:
       return glm::clamp(labToRgb(glm::mix(rgbToLab(a), rgbToLab(b), t)), 0.0, 1.0);
-    case ColorSpace::HSV: {
+    case ColorSpace::HSV:
+    case ColorSpace::HSVWrap: {
       glm::dvec3 h1 = rgbToHsv(a), h2 = rgbToHsv(b);
-      // Hue takes the short way round the circle (VTK's HSVWrap, on by default).
-      if (std::abs(h1.x - h2.x) > 0.5) {
+      // HSVWrap: the hue takes the short way round the circle.
+      if (space == ColorSpace::HSVWrap && std::abs(h1.x - h2.x) > 0.5) {
         if (h1.x > h2.x)
           h1.x -= 1.0;
         else
@@ -235,6 +175,8 @@ glm::dvec3 TransferFunction::interpolateColor(ColorSpace space, const glm::dvec3
     }
     case ColorSpace::Diverging:
       return glm::clamp(diverging(a, b, t), 0.0, 1.0);
+    case ColorSpace::CIEDE2000:
+      return ciede2000::ColorPath(a, b).at(t);
   }
   return a;
 }
@@ -348,6 +290,12 @@ TransferFunction TransferFunction::fromVtkNodes(ColorSpace space,
       rgb.push_back({a.x, b.v});  // a step right at the left node
       rgb.push_back(b);
       ++added;
+    } else if (space == ColorSpace::CIEDE2000) {
+      // One shortest path per piece, between the nodes' grid colours (Ciede2000.h).
+      const ciede2000::ColorPath path(a.v, b.v);
+      const std::function<glm::dvec3(double)> f = [&](double t) { return path.at(t); };
+      if (k == 0) rgb.push_back({a.x, path.at(0.0)});  // the first node's own colour holds below x0
+      resample(f, 0.0, path.at(0.0), 1.0, path.at(1.0), a.x, b.x, 0, rgb, added);
     } else {
       const std::function<glm::dvec3(double)> f = [&](double t) {
         return interpolateColor(space, a.v, b.v, t);
@@ -355,6 +303,9 @@ TransferFunction TransferFunction::fromVtkNodes(ColorSpace space,
       resample(f, 0.0, a.v, 1.0, b.v, a.x, b.x, 0, rgb, added);
     }
   }
+  // CIEDE2000 ends on the last node's grid colour; its own colour holds beyond it.
+  if (space == ColorSpace::CIEDE2000 && rgb.back().v != colour.back().rgb)
+    rgb.push_back({colour.back().x, colour.back().rgb});
   // Opacity: linear pieces, two linear pieces meeting at the midpoint, a step at the
   // midpoint, or the resampled Hermite curve on each side of the midpoint.
   std::vector<Sample<double>> alpha{{opacity.front().x, opacity.front().opacity}};

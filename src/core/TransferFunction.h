@@ -61,11 +61,14 @@ public:
 
   // --- VTK's functions: their exact curves (public for the tests) and their nodes ----
   // Colour spaces of vtkColorTransferFunction, as ParaView presets name them in
-  // "ColorSpace" ("RGB", "HSV", "Lab" or "CIELAB", "Diverging", "Step").
-  enum class ColorSpace { RGB, HSV, Lab, Diverging, Step };
+  // "ColorSpace": "RGB", "HSV" (HSVWrap: with "HSVWrap": 1, the hue going the short way
+  // round; ParaView's default is off), "Lab", "CIELAB" or "Lab/CIEDE2000" (CIEDE2000:
+  // core/Ciede2000.h), "Diverging", "Step".
+  enum class ColorSpace { RGB, HSV, HSVWrap, Lab, CIEDE2000, Diverging, Step };
   // vtkColorTransferFunction's colour between nodes a and b at fraction t in [0,1]
   // (Diverging: Moreland 2009, "Diverging Color Maps for Scientific Visualization",
-  // interpolation in Msh with a white midpoint between distinct saturated ends).
+  // interpolation in Msh with a white midpoint between distinct saturated ends;
+  // CIEDE2000: between a's and b's grid colours, computing the path on each call).
   static glm::dvec3 interpolateColor(ColorSpace space, const glm::dvec3& a, const glm::dvec3& b,
                                      double t);
   // vtkPiecewiseFunction's value between nodes of values y1 and y2 at fraction t in
@@ -77,9 +80,11 @@ public:
   struct ColorNode {
     double x;
     glm::dvec3 rgb;
+    bool operator==(const ColorNode&) const = default;
   };
   struct OpacityNode {
     double x, opacity, midpoint = 0.5, sharpness = 0.0;
+    bool operator==(const OpacityNode&) const = default;
   };
   // The function VTK draws from these nodes, as linear pieces: colour interpolated in
   // `space`, opacity shaped by each node's midpoint and sharpness, both resampled within

@@ -20,5 +20,5 @@ target_link_libraries(ptvr_io PRIVATE ZLIB::ZLIB)
 # (presets/*.json, embedded at build time).
 ptvr_embed_files(ptvr_presets NAMESPACE ptvr::presets BASE_DIR "${PROJECT_SOURCE_DIR}/presets"
   FILES ${PTVR_PRESET_FILES})
-target_sources(ptvr_io PRIVATE TransferFunctionFile.cpp)
+target_sources(ptvr_io PRIVATE TransferFunctionFile.cpp TransferFunctionWriter.cpp)
 target_link_libraries(ptvr_io PRIVATE ptvr_presets nlohmann_json::nlohmann_json)

@@ -23,11 +23,13 @@ TransferFunction::ColorSpace parseColorSpace(const std::string& name, const std:
   using CS = TransferFunction::ColorSpace;
   if (s == "rgb") return CS::RGB;
   if (s == "hsv") return CS::HSV;
-  if (s == "lab" || s == "cielab") return CS::Lab;
+  if (s == "lab") return CS::Lab;
+  // ParaView's presets write "CIELAB", its proxies "Lab/CIEDE2000": VTK's CIEDE2000 path.
+  if (s == "cielab" || s == "lab/ciede2000") return CS::CIEDE2000;
   if (s == "diverging") return CS::Diverging;
   if (s == "step") return CS::Step;
   throw Error(where + ": ColorSpace '" + name +
-              "' is not supported; use one of RGB, HSV, Lab (CIELAB), Diverging, Step");
+              "' is not supported; use one of RGB, HSV, Lab, CIELAB (Lab/CIEDE2000), Diverging, Step");
 }
 
 std::vector<double> numbers(const nlohmann::json& obj, const char* key, const std::string& where) {
@@ -55,8 +57,8 @@ std::vector<double> numbers(const nlohmann::json& obj, const char* key, const st
 
 }  // namespace
 
-TransferFunction parseParaViewPreset(const std::string& text, const std::string& source,
-                                     const std::string& presetName) {
+TransferFunctionNodes parseParaViewPresetNodes(const std::string& text, const std::string& source,
+                                               const std::string& presetName) {
   const std::string where = "TransferFunction: " + source;
   nlohmann::json doc;
   try {
@@ -99,6 +101,14 @@ TransferFunction parseParaViewPreset(const std::string& text, const std::string&
     if (!p["ColorSpace"].is_string()) throw Error(where + ": ColorSpace is not a string");
     space = parseColorSpace(p["ColorSpace"].get<std::string>(), where);
   }
+  // HSVWrap: ParaView's default is 0 (vtkSMTransferFunctionProxy::ApplyPreset).
+  if (p.contains("HSVWrap")) {
+    const auto& w = p["HSVWrap"];
+    if (!(w.is_number_integer() || w.is_boolean()))
+      throw Error(where + ": HSVWrap is not 0 or 1");
+    if ((w.is_boolean() ? w.get<bool>() : w.get<long long>() != 0) && space == ColorSpace::HSV)
+      space = ColorSpace::HSVWrap;
+  }
   std::vector<TransferFunction::ColorNode> colour;
   for (std::size_t i = 0; i < rgbPoints.size(); i += 4) {
     const glm::dvec3 c{rgbPoints[i + 1], rgbPoints[i + 2], rgbPoints[i + 3]};
@@ -127,25 +137,41 @@ TransferFunction parseParaViewPreset(const std::string& text, const std::string&
     opacity.push_back({points[i], points[i + 1], points[i + 2], points[i + 3]});
   }
 
-  TransferFunction tf = TransferFunction::fromVtkNodes(space, colour, opacity);
-  if (p.contains("Name") && p["Name"].is_string()) tf.name = p["Name"].get<std::string>();
-  return tf;
+  TransferFunctionNodes nodes;
+  nodes.space = space;
+  nodes.colour = std::move(colour);
+  nodes.opacity = std::move(opacity);
+  if (p.contains("Name") && p["Name"].is_string()) nodes.name = p["Name"].get<std::string>();
+  return nodes;
 }
 
-TransferFunction readParaViewPreset(const std::string& path, const std::string& presetName) {
+TransferFunction parseParaViewPreset(const std::string& text, const std::string& source,
+                                     const std::string& presetName) {
+  return parseParaViewPresetNodes(text, source, presetName).build();
+}
+
+TransferFunctionNodes readParaViewPresetNodes(const std::string& path, const std::string& presetName) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("TransferFunction: " + path + ": cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseParaViewPreset(text.str(), path, presetName);
+  return parseParaViewPresetNodes(text.str(), path, presetName);
+}
+
+TransferFunction readParaViewPreset(const std::string& path, const std::string& presetName) {
+  return readParaViewPresetNodes(path, presetName).build();
 }
 
 TransferFunction loadTransferFunction(const std::string& nameOrPath) {
+  return loadTransferFunctionNodes(nameOrPath).build();
+}
+
+TransferFunctionNodes loadTransferFunctionNodes(const std::string& nameOrPath) {
   for (const std::string& key : {nameOrPath, nameOrPath + ".json"}) {
     if (const auto data = ptvr::presets::find(key)) {
-      TransferFunction tf = parseParaViewPreset(std::string(*data), "preset " + key);
-      if (tf.name.empty()) tf.name = key.substr(0, key.size() - 5);
-      return tf;
+      TransferFunctionNodes nodes = parseParaViewPresetNodes(std::string(*data), "preset " + key);
+      if (nodes.name.empty()) nodes.name = key.substr(0, key.size() - 5);
+      return nodes;
     }
   }
   std::ifstream probe(nameOrPath);
@@ -153,7 +179,7 @@ TransferFunction loadTransferFunction(const std::string& nameOrPath) {
     throw Error("TransferFunction::load: '" + nameOrPath + "' is neither a shipped preset (" +
                 joinNames(shippedPresetNames()) + ") nor a readable file");
   }
-  return readParaViewPreset(nameOrPath);
+  return readParaViewPresetNodes(nameOrPath);
 }
 
 bool isShippedPreset(const std::string& name) {

@@ -1,6 +1,6 @@
 # Pure CPU tests of the core: camera math, transfer functions, mesh topology.
 ptvr_add_test(ptvr_core_camera_test LABELS cpu SOURCES CameraTest.cpp LIBS ptvr_core)
-ptvr_add_test(ptvr_core_transfer_function_test LABELS cpu SOURCES TransferFunctionTest.cpp
+ptvr_add_test(ptvr_core_transfer_function_test LABELS cpu SOURCES TransferFunctionTest.cpp Ciede2000Test.cpp
   LIBS ptvr_core)
 ptvr_add_test(ptvr_core_tet_mesh_test LABELS cpu SOURCES TetMeshTest.cpp LIBS ptvr_core)
 ptvr_add_test(ptvr_core_iso_surface_test LABELS cpu SOURCES IsoSurfaceTest.cpp LIBS ptvr_core)

@@ -144,7 +144,7 @@ TEST(TransferFunctionTest, ExactCurvesMatchVtk) {
   }
   const Ref hsv[] = {{0.1, 1, 0, 0.12}, {0.5, 1, 0, 0.6}, {0.9, 0.92, 0, 1}};
   for (const auto& r : hsv) {
-    const glm::dvec3 c = TransferFunction::interpolateColor(CS::HSV, {1, 0, 0}, {0.8, 0, 1}, r.x);
+    const glm::dvec3 c = TransferFunction::interpolateColor(CS::HSVWrap, {1, 0, 0}, {0.8, 0, 1}, r.x);
     expectRgb(glm::dvec4(c, 0), r.r, r.g, r.b, 1e-9, r.x);
   }
   // vtkPiecewiseFunction with nodes (x, y, midpoint, sharpness) = (0, .1, .3, .4),

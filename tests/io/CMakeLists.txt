@@ -14,3 +14,15 @@ ptvr_add_test(ptvr_io_series_parts_test LABELS cpu
 # ParaView preset JSON and the shipped presets (io/TransferFunctionFile.h).
 ptvr_add_test(ptvr_io_transfer_function_test LABELS cpu SOURCES TransferFunctionFileTest.cpp
   LIBS ptvr_io)
+# ptvr's colour lookup against VTK's vtkColorTransferFunction over ParaView 5.11 presets
+# (tests/io/data): VTK's rendering module is linked here only, never by a ptvr library.
+find_package(VTK 9 REQUIRED COMPONENTS RenderingCore)
+ptvr_add_test(ptvr_io_vtk_color_lookup_test LABELS cpu SOURCES VtkColorLookupTest.cpp
+  LIBS ptvr_io VTK::RenderingCore nlohmann_json::nlohmann_json)
+# Writing presets: round trips, and every file checked against ParaView's format
+# (tests/common/ParaViewPresetFormat.h); ptvr_check_preset checks a file for the viewer's
+# scripted tests.
+ptvr_add_test(ptvr_io_preset_writer_test LABELS cpu SOURCES PresetWriterTest.cpp
+  LIBS ptvr_io nlohmann_json::nlohmann_json)
+add_executable(ptvr_check_preset check_preset.cpp)
+target_link_libraries(ptvr_check_preset PRIVATE nlohmann_json::nlohmann_json ptvr_warnings)

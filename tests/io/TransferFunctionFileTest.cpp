@@ -183,7 +183,7 @@ TEST(TransferFunctionTest, OtherColorSpacesResampled) {
     const TransferFunction tf = parseParaViewPreset(
         std::string(R"({"ColorSpace": ")") + space + R"(", "RGBPoints": [0, 0, 0, 1, 2, 1, 1, 0]})", "mem");
     EXPECT_GT(tf.resampledPieces(), 0u);
-    const CS cs = std::string(space) == "HSV" ? CS::HSV : CS::Lab;
+    const CS cs = std::string(space) == "HSV" ? CS::HSV : std::string(space) == "Lab" ? CS::Lab : CS::CIEDE2000;
     double worst = 0;
     for (int i = 0; i <= 2000; ++i) {
       const double x = 2.0 * i / 2000;
