@@ -154,7 +154,7 @@ void HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Frame
     glBindTextureUnit(binding::texPsi, tables.psi().id());
   if (config.integration == HaptIntegration::Preint) {
     const IntegrationTables::Preintegration table =
-        tables.preintegration(mesh, scene.array, scene.tf, stats);
+        tables.preintegration(mesh, scene.array, scene.tf, stats, scene.interactive);
     glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(table.axes));
     glBindTextureUnit(binding::texPreint, table.texture.id());
   }
@@ -197,7 +197,8 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
   const std::vector<float> isoCuts = isoValues(iso);
   const VisibleCells visible = timePhase(stats, "cull", [&] {
     return gpu.visibleSet.update({.mesh = mesh, .array = scene.array, .tf = scene.tf, .isoValues = isoCuts,
-                                  .volume = scene.volume, .localToClip = projection * modelView},
+                                  .volume = scene.volume, .localToClip = projection * modelView,
+                                  .mayLag = scene.interactive},
                                  stats);
   });
 

@@ -17,6 +17,9 @@ inline constexpr const char* kCellsSorted = "cells sorted";
 inline constexpr const char* kSortSkipped = "sort skipped";
 inline constexpr const char* kIsoSurfaces = "iso surfaces";
 inline constexpr const char* kGradientBytesUploaded = "gradient bytes uploaded";
+// 1 when the frame drew with transfer-function data (visible list, pre-integration table)
+// one edit behind while it is rebuilt in the background (Scene::interactive frames only)
+inline constexpr const char* kTfTablesPending = "tf tables pending";
 
 // The reference ray caster
 inline constexpr const char* kRays = "rays";

@@ -23,6 +23,11 @@ struct Scene {
   std::vector<IsoSurface> isoSurfaces;
   bool volume = true;  // false: the iso-surfaces alone, no volume emission or absorption
   Light light;
+  // A frame of an interaction (the viewer's reduced-scale frames while a camera or a
+  // transfer-function point is dragged): a stage whose transfer-function data takes
+  // longer than a frame to rebuild may draw with the last data while it rebuilds in the
+  // background (stages/BackgroundBuild.h; counter "tf tables pending"). Off: exact.
+  bool interactive = false;
 };
 
 }  // namespace ptvr

@@ -7,6 +7,7 @@
 
 #include "gl/Debug.h"
 #include "integration/PartialPreintegration.h"
+#include "render/Counters.h"
 #include "stages/Phase.h"
 
 namespace ptvr {
@@ -52,17 +53,7 @@ bool IntegrationTables::PreintKey::operator==(const PreintKey& o) const {
   return values == o.values && tf.unitDistance() == o.tf.unitDistance() && tf.nodes() == o.tf.nodes();
 }
 
-void IntegrationTables::rebuild(const TetMesh& mesh, std::size_t array, const TransferFunction& tf) {
-  // The data's range (clamping a scalar onto a narrower table would change the segment)
-  // and the longest edge (the longest segment through any tet).
-  const bool noValues = mesh.arrays[array].values.empty();
-  const ScalarRange range = mesh.range(array);
-  double smin = noValues ? 0.0 : double(range.lo);
-  double smax = noValues ? 1.0 : double(range.hi);
-  if (!(smax > smin)) smax = smin + 1.0;
-  const double edge = longestEdge_.get(meshKey(mesh), [&] { return longestEdge(mesh); });
-  preint_ = std::make_unique<ppi::PreintegrationTable>(tf, smin, smax, std::max(edge, 1e-30));
-  const ppi::PreintegrationTable& t = *preint_;
+void IntegrationTables::upload(const ppi::PreintegrationTable& t) {
   if (!preintTexture_) {
     preintTexture_ = GLTexture::create(GL_TEXTURE_3D);
     glTextureStorage3D(preintTexture_.id(), 1, GL_RGBA32F, t.scalarSamples(), t.scalarSamples(),
@@ -77,21 +68,40 @@ void IntegrationTables::rebuild(const TetMesh& mesh, std::size_t array, const Tr
 IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMesh& mesh,
                                                                     std::size_t array,
                                                                     const TransferFunction& tf,
-                                                                    FrameStats& stats) {
+                                                                    FrameStats& stats, bool mayLag) {
   const PreintKey key{valuesKey(mesh, array), tf};
-  if (preintKey_.stale(key)) {
-    timePhase(stats, "preint table", [&] { preintKey_.refresh(key, [&] { rebuild(mesh, array, tf); }); });
-    const ppi::PreintegrationTable& t = *preint_;
-    stats.notes.push_back("preint table: " + std::to_string(t.scalarSamples()) + "x" +
-                          std::to_string(t.scalarSamples()) + "x" + std::to_string(t.lengthSamples()) +
-                          " RGBA32F rebuilt in " + std::to_string(t.buildSeconds()) + " s");
+  if (preint_.holds(key)) return {preintTexture_, uploaded_->shaderAxes()};
+  // The data's range (clamping a scalar onto a narrower table would change the segment)
+  // and the longest edge (the longest segment through any tet), here on the render
+  // thread; the job gets copies of them and of the transfer function.
+  const bool noValues = mesh.arrays[array].values.empty();
+  const ScalarRange range = mesh.range(array);
+  const double smin = noValues ? 0.0 : double(range.lo);
+  double smax = noValues ? 1.0 : double(range.hi);
+  if (!(smax > smin)) smax = smin + 1.0;
+  const double edge = std::max(longestEdge_.get(meshKey(mesh), [&] { return longestEdge(mesh); }), 1e-30);
+  const auto make = [tf, smin, smax, edge] {
+    return Table(std::make_shared<const ppi::PreintegrationTable>(tf, smin, smax, edge));
+  };
+  const auto got = timePhase(stats, "preint table", [&] {
+    const auto r = preint_.get(key, make, mayLag);
+    return std::pair<Table, bool>(r.value, r.current);
+  });
+  const Table& table = got.first;
+  if (!got.second) stats.setCounter(counter::kTfTablesPending, 1.0);
+  if (table != uploaded_) {
+    upload(*table);
+    uploaded_ = table;
+    stats.notes.push_back("preint table: " + std::to_string(table->scalarSamples()) + "x" +
+                          std::to_string(table->scalarSamples()) + "x" + std::to_string(table->lengthSamples()) +
+                          " RGBA32F rebuilt in " + std::to_string(table->buildSeconds()) + " s");
   }
-  return {preintTexture_, preint_->shaderAxes()};
+  return {preintTexture_, table->shaderAxes()};
 }
 
 std::size_t IntegrationTables::bytes() const {
   return (psi_.has() ? std::size_t(kPsiTableSize) * kPsiTableSize * sizeof(float) : 0) +
-         (preint_ ? preint_->bytes() : 0);
+         (uploaded_ ? uploaded_->bytes() : 0);
 }
 
 }  // namespace ptvr

@@ -6,7 +6,10 @@
 // mapped array and the mesh's longest edge, which bounds every segment through a cell.
 // The pre-integration table is rebuilt when the transfer function (node x, colour,
 // opacity, unit distance), the mesh, the array or its values change; the longest edge is
-// measured once per mesh.
+// measured once per mesh. A frame that may lag (Scene::interactive) draws with the last
+// table while a rebuild that took longer than a frame runs on a thread of its own
+// (stages/BackgroundBuild.h; counter "tf tables pending").
+
 #include <cstddef>
 #include <memory>
 
@@ -17,6 +20,7 @@
 #include "gl/Handles.h"
 #include "integration/PreintegrationTable.h"
 #include "render/FrameStats.h"
+#include "stages/BackgroundBuild.h"
 #include "stages/MeshKey.h"
 #include "stages/StageCache.h"
 #include "stages/StageOwner.h"
@@ -37,7 +41,7 @@ public:
   // The pre-integration table of `tf` for this mesh and array. A rebuild is timed as the
   // phase "preint table" (stages/Phase.h) and named in a note.
   Preintegration preintegration(const TetMesh& mesh, std::size_t array, const TransferFunction& tf,
-                                FrameStats& stats);
+                                FrameStats& stats, bool mayLag = false);
 
   // Storage this stage holds on the GPU, in bytes.
   std::size_t bytes() const;
@@ -48,13 +52,14 @@ private:
     TransferFunction tf;  // compared by nodes (x, rgb, opacity) and unit distance
     bool operator==(const PreintKey& o) const;
   };
-  void rebuild(const TetMesh& mesh, std::size_t array, const TransferFunction& tf);
+  using Table = std::shared_ptr<const ppi::PreintegrationTable>;
+  void upload(const ppi::PreintegrationTable& t);
 
   StageOwner owner_;
   StageCache<std::monostate, GLTexture> psi_;
   StageCache<MeshKey, double> longestEdge_;
-  StageCache<PreintKey> preintKey_;   // what `preint_` and `preintTexture_` hold
-  std::unique_ptr<ppi::PreintegrationTable> preint_;
+  BackgroundBuild<PreintKey, Table> preint_;
+  Table uploaded_;                    // the table `preintTexture_` holds
   GLTexture preintTexture_;           // made with the first table, refilled after
 };
 

@@ -6,21 +6,32 @@
 
 namespace ptvr {
 
-std::span<const std::uint32_t> VisibleSet::emptySpace(const Input& in) {
+std::span<const std::uint32_t> VisibleSet::emptySpace(const Input& in, FrameStats& stats) {
   const ValuesKey values = valuesKey(in.mesh, in.array);
-  const std::vector<ScalarRange>& ranges = ranges_.get(values, [&] {
-    return cellScalarRanges(in.mesh, in.mesh.arrays[in.array].values);
+  const auto ranges = ranges_.get(values, [&] {
+    return std::make_shared<const std::vector<ScalarRange>>(
+        cellScalarRanges(in.mesh, in.mesh.arrays[in.array].values));
   });
   EmptySpaceKey key{values, in.tf, std::vector<float>(in.isoValues.begin(), in.isoValues.end()),
                     in.volume};
-  if (visible_.stale(key)) {
-    std::vector<std::uint32_t> visible = visibleCells(in.tf, ranges, in.isoValues, in.volume);
+  // The job owns copies: the ranges (shared, immutable), the transfer function, the
+  // iso-values and the switch.
+  auto make = [ranges, tf = in.tf, iso = key.iso, volume = in.volume] {
+    return Cells(std::make_shared<const std::vector<std::uint32_t>>(visibleCells(tf, *ranges, iso, volume)));
+  };
+  // Only the same mesh and array may lag: another's cell ids are other cells.
+  const bool sameCells = shownArray_ && *shownArray_ == values.array;
+  const auto got = visible_.get(key, std::move(make), in.mayLag && sameCells);
+  if (!got.current) stats.setCounter(counter::kTfTablesPending, 1.0);
+  const Cells visible = got.value;
+  if (visible != shown_) {
     // A change that leaves the same cells visible keeps the version, so the last order
     // stays usable.
-    if (!visible_.has() || visible != visible_.value()) ++version_;
-    visible_.store(key, std::move(visible));
+    if (!shown_ || *visible != *shown_) ++version_;
+    shown_ = visible;
   }
-  return visible_.value();
+  shownArray_ = values.array;
+  return *shown_;
 }
 
 VisibleCells VisibleSet::update(const Input& in, FrameStats& stats) {
@@ -29,7 +40,7 @@ VisibleCells VisibleSet::update(const Input& in, FrameStats& stats) {
   VisibleCells out;
   out.count = mesh.cellCount();
   if (cull_) {
-    const std::span<const std::uint32_t> visible = emptySpace(in);
+    const std::span<const std::uint32_t> visible = emptySpace(in, stats);
     out.count = visible.size();
     if (out.count < mesh.cellCount()) out.cells = visible;
   }

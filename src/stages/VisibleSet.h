@@ -18,8 +18,14 @@
 // function that leaves the same cells visible keeps the version); its `frustum` part is
 // the local-to-clip matrix when frustum culling left cells out, so any change of view or
 // projection then counts.
+//
+// A frame that may lag (Input::mayLag, from Scene::interactive) keeps the last
+// empty-space list while a recomputation that took longer than a frame runs in the
+// background (stages/BackgroundBuild.h), for the same mesh and array only; the counter
+// "tf tables pending" says so.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -30,6 +36,7 @@
 #include "culling/EmptySpaceCulling.h"
 #include "culling/FrustumCulling.h"
 #include "render/FrameStats.h"
+#include "stages/BackgroundBuild.h"
 #include "stages/MeshKey.h"
 #include "stages/StageCache.h"
 
@@ -63,6 +70,7 @@ public:
     std::span<const float> isoValues;  // ascending, in float (stages/SceneUniforms.h)
     bool volume = true;                // false: only cells that hold an iso-value
     glm::dmat4 localToClip{1.0};       // mesh-local (offset) coordinates to clip space
+    bool mayLag = false;               // Scene::interactive
   };
   // The cells to draw. Sets the counters "cells culled", "cells outside the view" and
   // "cells drawn". The span stays valid until the next update().
@@ -81,12 +89,15 @@ private:
       return values == o.values && sameOpacityCurve(tf, o.tf) && iso == o.iso && volume == o.volume;
     }
   };
-  std::span<const std::uint32_t> emptySpace(const Input& in);
+  std::span<const std::uint32_t> emptySpace(const Input& in, FrameStats& stats);
 
   bool cull_;
   StageCache<ArrayKey> data_;  // what the version's `cells` counts from
-  StageCache<ValuesKey, std::vector<ScalarRange>> ranges_;
-  StageCache<EmptySpaceKey, std::vector<std::uint32_t>> visible_;
+  using Cells = std::shared_ptr<const std::vector<std::uint32_t>>;
+  StageCache<ValuesKey, std::shared_ptr<const std::vector<ScalarRange>>> ranges_;
+  BackgroundBuild<EmptySpaceKey, Cells> visible_;
+  Cells shown_;                         // the list the version counts
+  std::optional<ArrayKey> shownArray_;  // the mesh and array it is of
   StageCache<MeshKey, CellBlocks> blocks_;
   std::vector<std::uint32_t> inView_;
   std::uint64_t version_ = 0;

@@ -105,6 +105,13 @@ void Panel::drawTransferFunction(ViewState& state, const FrameScheduler& frames,
   } else {
     ImGui::Text("array: %s", arrayName(scene).c_str());
   }
+  if (ImGui::CollapsingHeader("transfer-function editor", ImGuiTreeNodeFlags_DefaultOpen)) {
+    TfEditorRequests e = tfEditor_.draw(state);
+    out.changes |= e.changes;
+    out.interacting = out.interacting || e.interacting;
+    if (e.load) out.sets.emplace_back("tf", *e.load);
+    if (!e.message.empty()) out.error = e.message;
+  }
   float bg[3] = {state.background().r, state.background().g, state.background().b};
   if (ImGui::ColorEdit3("background", bg)) out.changes |= state.setBackground({bg[0], bg[1], bg[2]});
   float iscale = float(frames.interactiveScale());

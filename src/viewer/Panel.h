@@ -15,6 +15,7 @@
 #include "viewer/FrameInfo.h"
 #include "viewer/FrameScheduler.h"
 #include "viewer/SeriesPlayback.h"
+#include "viewer/TfEditorPanel.h"
 #include "viewer/ViewState.h"
 
 namespace ptvr::viewer {
@@ -26,6 +27,7 @@ struct PanelRequests {
   bool screenshot = false;                                // key `s`'s screenshot
   std::optional<double> interactiveScale;                 // a new FrameScheduler scale
   std::string error;                                      // an action of the panel's own failed
+  bool interacting = false;                               // the editor drags a point
 };
 
 class Panel {
@@ -51,6 +53,7 @@ private:
   bool isoOpen_;
   bool showHelp_ = false;
   std::string violations_;  // the last "count visibility violations"
+  TfEditorPanel tfEditor_;
 };
 
 }  // namespace ptvr::viewer

@@ -101,6 +101,13 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       expectArgs(act.where, w, 1, verb + " PATH");
       act.kind = verb == "screenshot" ? K::Screenshot : K::WindowShot;
       act.text = w[1];
+    } else if (verb == "tf") {
+      act.kind = K::Tf;
+      try {
+        act.tf = parseTfEdit(std::vector<std::string>(w.begin() + 1, w.end()));
+      } catch (const Error& e) {
+        throw Error(act.where + ": " + e.what());
+      }
     } else if (verb == "camera-out") {
       expectArgs(act.where, w, 0, "camera-out");
       act.kind = K::CameraOut;
@@ -109,7 +116,7 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
       act.kind = K::Quit;
     } else {
       throw Error(act.where + ": unknown action '" + verb +
-                  "'; valid: orbit, zoom, pan, reset, set, step, play, wait-frames, screenshot, "
+                  "'; valid: orbit, zoom, pan, reset, set, tf, step, play, wait-frames, screenshot, "
                   "window-shot, camera-out, quit");
     }
     actions.push_back(std::move(act));

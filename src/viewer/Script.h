@@ -21,6 +21,9 @@
 //                        it is decoded and rendered
 //   play N               a time series: advance N steps, rendering each (wraps around
 //                        with loop on, else stops at the last step; no rate cap)
+//   tf ACTION ...        edit the transfer function (TfEdit.h): tf add S A, tf move I S A,
+//                        tf remove I, tf color S #rrggbb, tf color-move I S,
+//                        tf color-remove I, tf space NAME, tf undo, tf redo, tf save FILE
 //   wait-frames N        draw N more frames before the next action
 //   screenshot PATH      the renderer's full-resolution image (.png over the background, .exr)
 //   window-shot PATH     the window's back buffer, panel included (.png)
@@ -36,19 +39,21 @@
 #include <string>
 #include <vector>
 
+#include "viewer/TfEdit.h"
 #include "viewer/ViewKeys.h"
 
 namespace ptvr::viewer {
 
 struct ScriptAction {
   enum class Kind {
-    Orbit, Zoom, Pan, Reset, Set, WaitFrames, Screenshot, WindowShot, CameraOut, Quit, Step, Play
+    Orbit, Zoom, Pan, Reset, Set, WaitFrames, Screenshot, WindowShot, CameraOut, Quit, Step, Play, Tf
   };
   Kind kind = Kind::Quit;
   double a = 0, b = 0;   // orbit: az, el; zoom: factor; pan: dx, dy; wait-frames, play: N;
                          // step: K
   std::string key;       // set: one of scriptSetKeys(renderers)
   std::string text;      // set: value; screenshot / window-shot: path
+  TfEdit tf;             // tf: the edit
   std::string where;     // "<file>:<line>", for messages about this action
 };
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "viewer/CameraControl.h"
@@ -14,6 +17,7 @@ namespace ptvr::viewer {
 
 ViewState::ViewState(const ViewStart& start, ViewChoices choices)
     : scene_(start.scene), defaultCamera_(start.defaultCamera), tfName_(start.tfName),
+      nodes_(start.tfNodes ? *start.tfNodes : loadTransferFunctionNodes(start.tfName)),
       baseTf_(start.scene.tf), unitDistance_(start.scene.tf.unitDistance()), rangeLo_(start.scene.tf.lo()),
       rangeHi_(start.scene.tf.hi()), background_(start.background), renderer_(start.renderer),
       rendererOptions_(start.rendererOptions), arrayGiven_(start.arrayGiven), choices_(std::move(choices)) {
@@ -46,11 +50,99 @@ Changes ViewState::applyTf() {
 }
 
 Changes ViewState::setTf(const std::string& nameOrFile) {
-  TransferFunction tf = loadTransferFunction(nameOrFile);  // Error names the preset
-  if (tf.name.empty()) tf.name = nameOrFile;
+  TransferFunctionNodes nodes = loadTransferFunctionNodes(nameOrFile);  // Error names the preset
+  if (nodes.name.empty()) nodes.name = nameOrFile;
+  TransferFunction tf = nodes.build();
+  undo_.push_back(snapshot());
+  redo_.clear();
+  nodes_ = std::move(nodes);
   baseTf_ = std::move(tf);
   tfName_ = nameOrFile;
+  tfEdited_ = false;
   return applyTf();
+}
+
+TransferFunctionNodes ViewState::tfNodes() const {
+  TransferFunctionNodes n = nodes_;
+  n.rescale(rangeLo_, rangeHi_);
+  return n;
+}
+
+Changes ViewState::commitTf(TransferFunctionNodes dataNodes) {
+  TransferFunction tf = dataNodes.build();  // Error: nothing changes
+  nodes_ = std::move(dataNodes);
+  baseTf_ = std::move(tf);
+  rangeLo_ = nodes_.lo();
+  rangeHi_ = nodes_.hi();
+  tfEdited_ = true;
+  return applyTf();
+}
+
+Changes ViewState::setTfNodes(TransferFunctionNodes nodes, bool continues) {
+  const TfSnapshot before = snapshot();
+  const Changes c = commitTf(std::move(nodes));
+  if (!continues || undo_.empty()) undo_.push_back(before);
+  redo_.clear();
+  return c;
+}
+
+Changes ViewState::editTf(const TfEdit& edit) {
+  using Op = TfEdit::Op;
+  if (edit.op == Op::Undo) return undoTf();
+  if (edit.op == Op::Redo) return redoTf();
+  if (edit.op == Op::Save) return saveTf(edit.path);
+  TransferFunctionNodes nodes = tfNodes();
+  applyTfEdit(nodes, edit);
+  return setTfNodes(std::move(nodes));
+}
+
+void ViewState::restore(const TfSnapshot& s) {
+  TransferFunction tf = s.nodes.build();
+  nodes_ = s.nodes;
+  baseTf_ = std::move(tf);
+  rangeLo_ = s.lo;
+  rangeHi_ = s.hi;
+  tfEdited_ = true;
+}
+
+Changes ViewState::undoTf() {
+  if (undo_.empty()) throw Error("tf undo: nothing to undo");
+  redo_.push_back(snapshot());
+  restore(undo_.back());
+  undo_.pop_back();
+  return applyTf();
+}
+
+Changes ViewState::redoTf() {
+  if (redo_.empty()) throw Error("tf redo: nothing to redo");
+  undo_.push_back(snapshot());
+  restore(redo_.back());
+  redo_.pop_back();
+  return applyTf();
+}
+
+Changes ViewState::saveTf(const std::string& path) {
+  writeParaViewPreset(tfNodes(), path);  // Error names the file
+  tfName_ = path;
+  tfEdited_ = false;
+  return kNoChange;
+}
+
+Changes ViewState::setRangeToVisible() {
+  const TetMesh& mesh = *scene_.mesh;
+  const auto r = mesh.range(scene_.array);
+  if (mesh.arrays.empty() || mesh.arrays[scene_.array].values.empty()) return setRange(r.lo, r.hi);
+  const glm::dmat4 clip = scene_.camera.projectionMatrix(double(scene_.width) / double(scene_.height)) *
+                          scene_.camera.viewMatrix();
+  const auto& values = mesh.arrays[scene_.array].values;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::dvec4 p = clip * glm::dvec4(mesh.worldPosition(std::uint32_t(v)), 1.0);
+    if (p.w <= 0 || std::abs(p.x) > p.w || std::abs(p.y) > p.w || std::abs(p.z) > p.w) continue;
+    lo = std::min(lo, double(values[v]));
+    hi = std::max(hi, double(values[v]));
+  }
+  return lo <= hi ? setRange(lo, hi) : setRange(r.lo, r.hi);
 }
 
 Changes ViewState::setOpacityScale(double scale) {

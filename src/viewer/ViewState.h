@@ -11,6 +11,7 @@
 // set() calls after parsing, for the panel's sliders and editors.
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,11 @@
 #include "core/Camera.h"
 #include "core/IsoSurface.h"
 #include "core/TransferFunction.h"
+#include "core/TransferFunctionNodes.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "scene/ViewArgs.h"
+#include "viewer/TfEdit.h"
 #include "viewer/ViewKeys.h"
 
 namespace ptvr::viewer {
@@ -50,6 +53,8 @@ struct ViewStart {
   Scene scene;             // makeScene() with the command line's options
   Camera defaultCamera;    // reset(): makeScene()'s camera without the camera options
   std::string tfName = "default";
+  // The nodes scene.tf was built from, in their own units; absent: read from tfName.
+  std::optional<TransferFunctionNodes> tfNodes;
   std::string renderer;
   RendererOptions rendererOptions;
   glm::vec3 background{0.0f};
@@ -69,6 +74,9 @@ public:
   Changes setTf(const std::string& nameOrFile);
   Changes setOpacityScale(double scale);            // > 0: multiplies every attenuation
   Changes setRange(double lo, double hi);           // the transfer function's scalar range
+  // The range of the mapped array over the mesh's vertices inside the view (its whole
+  // range when none is inside).
+  Changes setRangeToVisible();
   Changes setArray(std::size_t index);              // and fits the range to it
   Changes setRenderer(const std::string& name);
   Changes setSorter(const std::string& name);
@@ -81,6 +89,25 @@ public:
   Changes setBackground(glm::vec3 rgb);
   Changes setLoop(bool on);
   Changes setMoving(bool on);
+
+  // --- the transfer-function editor (TfEdit.h) ---------------------------------------
+  // A script's `tf ...` action: node edits in data units, undo, redo, save. Each edit is
+  // one step of the history; an edit the nodes cannot build (Error) changes nothing.
+  Changes editTf(const TfEdit& edit);
+  // The panel's: the nodes in data units as tfNodes() gives them, edited. `continues`: a
+  // drag's later frames, which stay one step of the history with its first.
+  Changes setTfNodes(TransferFunctionNodes nodes, bool continues = false);
+  Changes undoTf();
+  Changes redoTf();
+  // Writes tfNodes() as a ParaView preset; from then on the view's --tf is that file.
+  Changes saveTf(const std::string& path);
+  // The nodes as the view shows them: mapped onto the scalar range, in data units.
+  TransferFunctionNodes tfNodes() const;
+  // The function was edited (or undone) since it was loaded or saved: --tf names no file
+  // that holds it.
+  bool tfEdited() const { return tfEdited_; }
+  bool canUndoTf() const { return !undo_.empty(); }
+  bool canRedoTf() const { return !redo_.empty(); }
 
   // Camera moves (CameraControl.h), each refitting the clipping range to the mesh.
   Changes orbit(double azimuthDegrees, double elevationDegrees);
@@ -118,13 +145,25 @@ public:
   scene::ViewArgs viewArgs(bool series) const;
 
 private:
+  // What one step of the editor's history restores.
+  struct TfSnapshot {
+    TransferFunctionNodes nodes;
+    double lo, hi;
+  };
+  TfSnapshot snapshot() const { return {nodes_, rangeLo_, rangeHi_}; }
+  void restore(const TfSnapshot& s);
+  // Nodes in data units become the function: built first (an Error changes nothing).
+  Changes commitTf(TransferFunctionNodes dataNodes);
   Changes applyTf();
   Changes cameraChanged();
 
   Scene scene_;
   Camera defaultCamera_;
   std::string tfName_;
-  TransferFunction baseTf_;  // as loaded; scene_.tf is it rescaled and scaled
+  TransferFunctionNodes nodes_;  // as loaded or edited, in their own units
+  TransferFunction baseTf_;      // nodes_.build(); scene_.tf is it rescaled and scaled
+  std::vector<TfSnapshot> undo_, redo_;
+  bool tfEdited_ = false;
   double unitDistance_;
   double rangeLo_, rangeHi_;
   double opacityScale_ = 1.0;

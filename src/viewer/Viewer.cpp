@@ -225,6 +225,9 @@ private:
     Scene s = state_.scene();
     s.width = std::max(1, int(std::lround(s.width * scale)));
     s.height = std::max(1, int(std::lround(s.height * scale)));
+    // Reduced frames are the interaction's: transfer-function tables may lag a drag
+    // (Scene::interactive); the full-scale frame after it waits for them.
+    s.interactive = scale < 1.0;
     FrameStats stats;
     const auto t0 = Clock::now();
     releaseCurrentContexts();
@@ -293,7 +296,11 @@ private:
   }
   // What the user asked for in the panel's frame.
   void carryOut(const PanelRequests& r) {
-    apply(r.changes);
+    if (r.interacting) {
+      moved(r.changes);  // an editor drag renders at the interactive scale, as a camera drag
+    } else {
+      apply(r.changes);
+    }
     for (const auto& [key, value] : r.sets) runGuarded([&] { set(key, value); });
     if (r.screenshot) runGuarded([&] { keyScreenshot(); });
     if (r.interactiveScale) {
@@ -315,7 +322,16 @@ private:
   void keyScreenshot() { screenshot(config_.screenshotPrefix + "-" + std::to_string(++screenshots_) + ".png"); }
   // The view as `ptvr render` options (scene/ViewArgs.h): a render of the line is this
   // view, renderer parameters, transfer function and background included.
-  void cameraOut() override { std::cout << scene::formatViewArgs(state_.viewArgs(series_ != nullptr)) << std::endl; }
+  // An edited transfer function is saved first (<screenshot prefix>-tf-<n>.json), so
+  // that the line's --tf is a file that holds it.
+  void cameraOut() override {
+    if (state_.tfEdited()) {
+      const std::string path = config_.screenshotPrefix + "-tf-" + std::to_string(++tfSaves_) + ".json";
+      state_.saveTf(path);
+      std::cerr << "ptvr view: saved the edited transfer function to " << path << "\n";
+    }
+    std::cout << scene::formatViewArgs(state_.viewArgs(series_ != nullptr)) << std::endl;
+  }
 
   // --- input -------------------------------------------------------------------------
   void onCursor(double x, double y) {
@@ -359,8 +375,12 @@ private:
     scheduler_.setInteracting(true);
     apply(c);
   }
-  void onKey(int key, int action, int /*mods*/) {
+  void onKey(int key, int action, int mods) {
     if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+    if ((mods & GLFW_MOD_CONTROL) && (key == GLFW_KEY_Z || key == GLFW_KEY_Y)) {  // the editor's undo / redo
+      runGuarded([&] { apply(key == GLFW_KEY_Z ? state_.undoTf() : state_.redoTf()); });
+      return;
+    }
     if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {  // held down: keeps stepping
       if (series_) series_->stepBy(key == GLFW_KEY_LEFT ? -1 : +1);
       return;
@@ -403,6 +423,7 @@ private:
   ImageRGBA fullImage_;
   FrameInfo frame_;
   int screenshots_ = 0;
+  int tfSaves_ = 0;
   std::string pendingWindowShot_;
   bool quit_ = false;
   std::string message_;
@@ -422,6 +443,7 @@ std::string keyBindings() {
          "  space             play / pause (a time series)\n"
          "  left, right       step back / forward (held: keeps stepping)\n"
          "  s                 screenshot (the renderer's image, PNG)\n"
+         "  ctrl+z, ctrl+y    undo / redo a transfer-function edit\n"
          "  h                 show / hide these keys\n"
          "  q, Escape         quit\n";
 }

@@ -3,7 +3,7 @@
 # stages (MeshUpload, SceneUniforms, OrderStage, IntegrationTables, ProgramCache, the
 # phase helper) on every headless backend.
 ptvr_add_test(stages_test LABELS cpu
-  SOURCES StageCacheTest.cpp VisibleSetTest.cpp
+  SOURCES StageCacheTest.cpp VisibleSetTest.cpp BackgroundBuildTest.cpp
   LIBS ptvr_stages)
 ptvr_add_test(stages_gl_test LABELS gl
   SOURCES MeshUploadGLTest.cpp SceneUniformsGLTest.cpp OrderStageGLTest.cpp
