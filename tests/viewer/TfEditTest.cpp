@@ -4,6 +4,7 @@
 // leaves the previous function with a message.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ using namespace ptvr::viewer;
 namespace {
 
 struct Fixture {
-  RendererEntries entries = test::testRenderers();
+  RendererEntries entries = viewer::test::testRenderers();
   TetMesh mesh;
   ViewState state = make();
 
@@ -61,17 +62,17 @@ TEST(TfEditTest, ParsesEveryAction) {
   EXPECT_EQ(edit("color 0.5 #ff8000").rgb, glm::dvec3(1.0, 128.0 / 255.0, 0.0));
   EXPECT_EQ(edit("space CIELAB").space, TransferFunction::ColorSpace::CIEDE2000);
   EXPECT_EQ(edit("save x.json").path, "x.json");
-  test::expectError([] { edit("add 0.5"); }, {"tf add takes 2"});
-  test::expectError([] { edit("add 0.5 -1"); }, {"opacity", "≥ 0"});
-  test::expectError([] { edit("move 1.5 0 0"); }, {"whole number"});
-  test::expectError([] { edit("color 0 #zz0000"); }, {"tf color"});
-  test::expectError([] { edit("space XYZ"); }, {"CIELAB", "Diverging"});
-  test::expectError([] { edit("frobnicate"); }, {"unknown action 'frobnicate'", "add S A"});
+  ptvr::test::expectError([] { edit("add 0.5"); }, {"tf add takes 2"});
+  ptvr::test::expectError([] { edit("add 0.5 -1"); }, {"opacity", "≥ 0"});
+  ptvr::test::expectError([] { edit("move 1.5 0 0"); }, {"whole number"});
+  ptvr::test::expectError([] { edit("color 0 #zz0000"); }, {"tf color"});
+  ptvr::test::expectError([] { edit("space XYZ"); }, {"CIELAB", "Diverging"});
+  ptvr::test::expectError([] { edit("frobnicate"); }, {"unknown action 'frobnicate'", "add S A"});
   // In a script, with the file and line.
-  const auto actions = parseScript("tf add 12 0.5\ntf save out.json\n", "s.txt", test::testRenderers());
+  const auto actions = parseScript("tf add 12 0.5\ntf save out.json\n", "s.txt", viewer::test::testRenderers());
   ASSERT_EQ(actions.size(), 2u);
   EXPECT_EQ(actions[0].kind, ScriptAction::Kind::Tf);
-  test::expectError([] { parseScript("orbit 1 2\ntf move x 1 1\n", "s.txt", test::testRenderers()); },
+  ptvr::test::expectError([] { parseScript("orbit 1 2\ntf move x 1 1\n", "s.txt", viewer::test::testRenderers()); },
                     {"s.txt:2", "tf move"});
 }
 
@@ -94,11 +95,11 @@ TEST(TfEditTest, EditsInDataUnitsAndUndoes) {
   EXPECT_NEAR(f.state.scene().tf.evaluate(13).g, 1.0, 1e-9);
   f.state.editTf(edit("remove " + std::to_string(i)));
   EXPECT_EQ(f.state.tfNodes().opacity.size(), n);
-  test::expectError([&] { f.state.editTf(edit("remove 99")); }, {"no opacity point 99"});
+  ptvr::test::expectError([&] { f.state.editTf(edit("remove 99")); }, {"no opacity point 99"});
   // Four edits, four undos back to the start; redo forward again.
   for (int k = 0; k < 4; ++k) f.state.undoTf();
   EXPECT_EQ(f.state.tfNodes(), start);
-  test::expectError([&] { f.state.undoTf(); }, {"nothing to undo"});
+  ptvr::test::expectError([&] { f.state.undoTf(); }, {"nothing to undo"});
   f.state.redoTf();
   EXPECT_EQ(f.state.tfNodes().opacity.size(), n + 1);
 }
@@ -144,7 +145,7 @@ TEST(TfEditTest, BadPresetKeepsThePreviousFunction) {
     SCOPED_TRACE(name);
     const std::string path = scratch(name).string();
     std::ofstream(path) << text;
-    test::expectError([&] { f.state.set("tf", path); }, {path});
+    ptvr::test::expectError([&] { f.state.set("tf", path); }, {path});
     EXPECT_EQ(f.state.tfNodes(), before);
   }
 }
