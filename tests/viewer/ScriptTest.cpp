@@ -68,7 +68,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(ScriptTest, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf("reset\nspin 3\n"),
-            "s.txt:2: unknown action 'spin'; valid: orbit, zoom, pan, reset, set, step, play, "
+            "s.txt:2: unknown action 'spin'; valid: orbit, zoom, pan, reset, set, tf, step, play, "
             "wait-frames, screenshot, window-shot, camera-out, quit");
   EXPECT_EQ(errorOf("orbit 1\n"), "s.txt:1: orbit takes 2 arguments: orbit DAZ DEL (degrees)");
   EXPECT_EQ(errorOf("\n\norbit 1 x\n"), "s.txt:3: orbit: 'x' is not a finite number");
