@@ -89,6 +89,8 @@ Run addViewCommand(CLI::App& app) {
                   "Scripted session, one action per line: orbit DAZ DEL, zoom F, pan DX DY, reset, set " +
                       joinNames(viewer::scriptSetKeys(RendererRegistry::instance().entries()), "|") +
                       " VALUE, step K, play N (a series), wait-frames N, "
+                      "tf add S A|move I S A|remove I|color S #rrggbb|color-move I S|color-remove I|space NAME|"
+                      "undo|redo|save FILE|load FILE, "
                       "screenshot PATH, window-shot PATH, camera-out, quit")
       ->group(vg);
   cmd->add_flag("--camera-out", o->cameraOut,

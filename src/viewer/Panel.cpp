@@ -44,6 +44,12 @@ PanelRequests Panel::draw(ViewState& state, SeriesPlayback* series, const FrameS
   ImGui::SetNextWindowBgAlpha(0.8f);
   ImGui::Begin("ptvr view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushItemWidth(160);
+  // First, so that it is seen: what failed (a preset that cannot be read, ...).
+  if (!message.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 370.0f);  // the panel's width, not the message's
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "%s", message.c_str());
+    ImGui::PopTextWrapPos();
+  }
   if (series) drawTime(state, *series, out);
   drawRenderer(state, out);
   ImGui::Separator();
@@ -56,7 +62,6 @@ PanelRequests Panel::draw(ViewState& state, SeriesPlayback* series, const FrameS
   drawFrame(state, series, frames, frame, out);
   if (showHelp_ && ImGui::CollapsingHeader("keys (h)", ImGuiTreeNodeFlags_DefaultOpen))
     ImGui::TextUnformatted(keyBindings().c_str());
-  if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
   ImGui::End();
   return out;
 }
@@ -109,7 +114,7 @@ void Panel::drawTransferFunction(ViewState& state, const FrameScheduler& frames,
     TfEditorRequests e = tfEditor_.draw(state);
     out.changes |= e.changes;
     out.interacting = out.interacting || e.interacting;
-    if (e.load) out.sets.emplace_back("tf", *e.load);
+    out.loadTf = e.load;
     if (!e.message.empty()) out.error = e.message;
   }
   float bg[3] = {state.background().r, state.background().g, state.background().b};

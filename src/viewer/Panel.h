@@ -28,6 +28,7 @@ struct PanelRequests {
   std::optional<double> interactiveScale;                 // a new FrameScheduler scale
   std::string error;                                      // an action of the panel's own failed
   bool interacting = false;                               // the editor drags a point
+  std::optional<std::string> loadTf;                      // the editor's "load preset file"
 };
 
 class Panel {

@@ -23,7 +23,9 @@
 //                        with loop on, else stops at the last step; no rate cap)
 //   tf ACTION ...        edit the transfer function (TfEdit.h): tf add S A, tf move I S A,
 //                        tf remove I, tf color S #rrggbb, tf color-move I S,
-//                        tf color-remove I, tf space NAME, tf undo, tf redo, tf save FILE
+//                        tf color-remove I, tf space NAME, tf undo, tf redo, tf save FILE,
+//                        tf load FILE (a file that cannot be read: a message, the session
+//                        goes on with the previous function)
 //   wait-frames N        draw N more frames before the next action
 //   screenshot PATH      the renderer's full-resolution image (.png over the background, .exr)
 //   window-shot PATH     the window's back buffer, panel included (.png)

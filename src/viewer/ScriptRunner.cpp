@@ -23,7 +23,12 @@ void ScriptRunner::run(const ScriptAction& a, ViewState& state, SeriesPlayback* 
       case K::Pan: host.apply(state.pan(a.a, a.b)); break;
       case K::Reset: host.apply(state.resetCamera()); break;
       case K::Set: host.set(a.key, a.text); break;
-      case K::Tf: host.apply(state.editTf(a.tf)); break;
+      case K::Tf:
+        if (a.tf.op == TfEdit::Op::Load)
+          host.loadTf(a.tf.path);
+        else
+          host.apply(state.editTf(a.tf));
+        break;
       case K::WaitFrames: waitFrames_ = int(a.a); break;
       case K::Screenshot: host.screenshot(a.text); break;
       case K::WindowShot: host.windowShot(a.text); break;

@@ -26,6 +26,9 @@ public:
   virtual void screenshot(const std::string& path) = 0;   // the renderer's image
   virtual void windowShot(const std::string& path) = 0;   // the window, after this frame
   virtual void cameraOut() = 0;                           // the view as render options
+  // A preset file as the panel loads it: one that cannot be read shows its message and
+  // leaves the transfer function as it was (the session goes on).
+  virtual void loadTf(const std::string& path) = 0;
   virtual void quit() = 0;
 };
 

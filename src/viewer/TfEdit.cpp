@@ -88,7 +88,7 @@ CS parseColorSpaceName(const std::string& name) {
 TfEdit parseTfEdit(const std::vector<std::string>& w) {
   const std::string usage =
       "tf add S A | move I S A | remove I | color S #rrggbb | color-move I S | color-remove I | space NAME | "
-      "undo | redo | save FILE";
+      "undo | redo | save FILE | load FILE";
   if (w.empty()) throw Error("tf: an action is needed: " + usage);
   TfEdit e;
   const std::string& verb = w[0];
@@ -127,9 +127,9 @@ TfEdit parseTfEdit(const std::vector<std::string>& w) {
   } else if (verb == "undo" || verb == "redo") {
     expectWords(w, 0, verb);
     e.op = verb == "undo" ? Op::Undo : Op::Redo;
-  } else if (verb == "save") {
-    expectWords(w, 1, "save FILE");
-    e.op = Op::Save;
+  } else if (verb == "save" || verb == "load") {
+    expectWords(w, 1, verb + " FILE");
+    e.op = verb == "save" ? Op::Save : Op::Load;
     e.path = w[1];
   } else {
     throw Error("tf: unknown action '" + verb + "'; valid: " + usage);
@@ -206,9 +206,10 @@ std::size_t applyTfEdit(TransferFunctionNodes& nodes, const TfEdit& e) {
     case Op::Space: nodes.space = e.space; return 0;
     case Op::Undo:
     case Op::Redo:
-    case Op::Save: break;
+    case Op::Save:
+    case Op::Load: break;
   }
-  throw Error("applyTfEdit: undo, redo and save are the view's, not the nodes'");
+  throw Error("applyTfEdit: undo, redo, save and load are the view's, not the nodes'");
 }
 
 }  // namespace ptvr::viewer

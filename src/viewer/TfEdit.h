@@ -14,6 +14,8 @@
 //   tf space NAME       the colour space (RGB, HSV, HSVWrap, Lab, CIELAB, Diverging, Step)
 //   tf undo, tf redo    the view's edit history
 //   tf save FILE        the function as a ParaView preset (io/TransferFunctionFile.h)
+//   tf load FILE        a preset file, as the panel's "load preset file": one that cannot
+//                       be read leaves the function as it was, with a message
 // Each throws Error naming the action and what is valid (an index past the end, a
 // non-finite value); the nodes are unchanged then.
 #include <cstddef>
@@ -26,13 +28,13 @@
 namespace ptvr::viewer {
 
 struct TfEdit {
-  enum class Op { Add, Move, Remove, Color, ColorMove, ColorRemove, Space, Undo, Redo, Save };
+  enum class Op { Add, Move, Remove, Color, ColorMove, ColorRemove, Space, Undo, Redo, Save, Load };
   Op op = Op::Add;
   std::size_t index = 0;
   double s = 0, a = 0;
   glm::dvec3 rgb{0.0};
   TransferFunction::ColorSpace space = TransferFunction::ColorSpace::RGB;
-  std::string path;  // save
+  std::string path;  // save, load
 };
 
 // Parses the words after `tf` ("add 0.5 0.2"); Error "tf: ..." listing the actions.
@@ -41,7 +43,7 @@ TfEdit parseTfEdit(const std::vector<std::string>& words);
 TransferFunction::ColorSpace parseColorSpaceName(const std::string& name);
 const char* colorSpaceName(TransferFunction::ColorSpace space);
 
-// The node edits (every Op but Undo, Redo and Save); the index an add or color made or
+// The node edits (every Op but Undo, Redo, Save and Load); the index an add or color made or
 // changed.
 std::size_t applyTfEdit(TransferFunctionNodes& nodes, const TfEdit& edit);
 

@@ -91,6 +91,7 @@ Changes ViewState::editTf(const TfEdit& edit) {
   if (edit.op == Op::Undo) return undoTf();
   if (edit.op == Op::Redo) return redoTf();
   if (edit.op == Op::Save) return saveTf(edit.path);
+  if (edit.op == Op::Load) return setTf(edit.path);
   TransferFunctionNodes nodes = tfNodes();
   applyTfEdit(nodes, edit);
   return setTfNodes(std::move(nodes));

@@ -18,6 +18,7 @@
 #include "core/Error.h"
 #include "gl/WindowContext.h"
 #include "image/ImageIO.h"
+#include "render/Counters.h"
 #include "sort/Sorter.h"
 #include "viewer/CameraControl.h"
 #include "viewer/ContextSwitch.h"
@@ -263,6 +264,9 @@ private:
       os << " step " << series_->step() << ", io wait " << series_->ioWait() * 1e3 << " ms, decode "
          << series_->decode() * 1e3 << " ms;";
     for (const auto& [name, sec] : frame_.stats.phases) os << " " << name << " " << sec * 1e3 << " ms";
+    // A drag's frame that drew with the last edit's tables while they rebuild.
+    for (const auto& [name, value] : frame_.stats.counters)
+      if (name == counter::kTfTablesPending && value > 0) os << "; " << name;
     std::cerr << os.str() << "\n";
   }
   const ImageRGBA& fullImage() {
@@ -302,6 +306,7 @@ private:
       apply(r.changes);
     }
     for (const auto& [key, value] : r.sets) runGuarded([&] { set(key, value); });
+    if (r.loadTf) loadTf(*r.loadTf);
     if (r.screenshot) runGuarded([&] { keyScreenshot(); });
     if (r.interactiveScale) {
       const bool interacting = scheduler_.interacting();
@@ -324,6 +329,7 @@ private:
   // view, renderer parameters, transfer function and background included.
   // An edited transfer function is saved first (<screenshot prefix>-tf-<n>.json), so
   // that the line's --tf is a file that holds it.
+  void loadTf(const std::string& path) override { runGuarded([&] { set("tf", path); }); }
   void cameraOut() override {
     if (state_.tfEdited()) {
       const std::string path = config_.screenshotPrefix + "-tf-" + std::to_string(++tfSaves_) + ".json";

@@ -31,6 +31,7 @@ struct Host : ScriptHost {
   void screenshot(const std::string& path) override { log.push_back("screenshot " + path); }
   void windowShot(const std::string& path) override { log.push_back("window-shot " + path); }
   void cameraOut() override { log.push_back("camera-out"); }
+  void loadTf(const std::string& path) override { log.push_back("load " + path); }
   void quit() override { log.push_back("quit"); }
   ViewState& state;
   std::vector<std::string> log;

@@ -97,3 +97,41 @@ endif()
 ptvr_camera_args("${out}" camera_args)
 ptvr_expect_render_matches("${shot2}" "${OUT_DIR}/tf_edit_unsaved_diff.png" "an unsaved edit"
   "${MESH}" ${camera_args} -o "${OUT_DIR}/tf_edit_unsaved_render.png")
+
+# Bad preset files, loaded as the panel's "load preset file" does (tf load): each gives a
+# message naming the file, the session goes on, and the function stays as it was (the
+# screenshots before and after are the same image, bit for bit).
+set(before "${OUT_DIR}/tf_edit_bad_before.png")
+set(after "${OUT_DIR}/tf_edit_bad_after.png")
+set(badwindow "${OUT_DIR}/tf_edit_bad_window.png")
+file(REMOVE "${before}" "${after}" "${badwindow}")
+file(WRITE "${OUT_DIR}/tf_bad_malformed.json" "{\"RGBPoints\": [0, 0, 0")
+file(WRITE "${OUT_DIR}/tf_bad_empty.json" "")
+file(WRITE "${OUT_DIR}/tf_bad_nan.json" "{\"RGBPoints\": [0, NaN, 0, 0, 1, 1, 1, 1]}")
+file(WRITE "${OUT_DIR}/tf_bad_unsorted.json" "{\"RGBPoints\": [1, 0, 0, 0, 0, 1, 1, 1]}")
+file(WRITE "${script}" "# written by tests/viewer/view_tf_edit.cmake
+tf add 0.9 0.8
+wait-frames 1
+screenshot ${before}
+tf load ${OUT_DIR}/tf_bad_malformed.json
+tf load ${OUT_DIR}/tf_bad_empty.json
+tf load ${OUT_DIR}/tf_bad_nan.json
+tf load ${OUT_DIR}/tf_bad_unsorted.json
+wait-frames 2
+window-shot ${badwindow}
+wait-frames 1
+screenshot ${after}
+quit
+")
+ptvr_run_view("bad preset files" 120 "${MESH}" --size 480,400 --script "${script}")
+foreach(name malformed empty nan unsorted)
+  if(NOT err MATCHES "ptvr view: [^\n]*tf_bad_${name}.json")
+    message(FATAL_ERROR "no message names tf_bad_${name}.json:\n${err}")
+  endif()
+endforeach()
+execute_process(COMMAND "${PTVR}" compare "${before}" "${after}" --max-abs 0 --rmse 0 --max-fraction 0 RESULT_VARIABLE rc
+  OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
+message("before / after the bad presets: ${cout}${cerr}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "a bad preset changed the transfer function (${before} vs ${after})")
+endif()
