@@ -28,7 +28,8 @@ struct PanelRequests {
   std::optional<double> interactiveScale;                 // a new FrameScheduler scale
   std::string error;                                      // an action of the panel's own failed
   bool interacting = false;                               // the editor drags a point
-  std::optional<std::string> loadTf;                      // the editor's "load preset file"
+  // The editor's "load preset file": the file and the preset's Name (empty: the first).
+  std::optional<std::pair<std::string, std::string>> loadTf;
 };
 
 class Panel {

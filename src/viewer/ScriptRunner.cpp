@@ -25,7 +25,7 @@ void ScriptRunner::run(const ScriptAction& a, ViewState& state, SeriesPlayback* 
       case K::Set: host.set(a.key, a.text); break;
       case K::Tf:
         if (a.tf.op == TfEdit::Op::Load)
-          host.loadTf(a.tf.path);
+          host.loadTf(a.tf.path, a.tf.name);
         else
           host.apply(state.editTf(a.tf));
         break;

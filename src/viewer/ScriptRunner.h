@@ -28,7 +28,7 @@ public:
   virtual void cameraOut() = 0;                           // the view as render options
   // A preset file as the panel loads it: one that cannot be read shows its message and
   // leaves the transfer function as it was (the session goes on).
-  virtual void loadTf(const std::string& path) = 0;
+  virtual void loadTf(const std::string& path, const std::string& presetName) = 0;
   virtual void quit() = 0;
 };
 

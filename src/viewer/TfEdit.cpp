@@ -88,7 +88,7 @@ CS parseColorSpaceName(const std::string& name) {
 TfEdit parseTfEdit(const std::vector<std::string>& w) {
   const std::string usage =
       "tf add S A | move I S A | remove I | color S #rrggbb | color-move I S | color-remove I | space NAME | "
-      "undo | redo | save FILE | load FILE";
+      "undo | redo | save FILE | load FILE [NAME]";
   if (w.empty()) throw Error("tf: an action is needed: " + usage);
   TfEdit e;
   const std::string& verb = w[0];
@@ -127,10 +127,15 @@ TfEdit parseTfEdit(const std::vector<std::string>& w) {
   } else if (verb == "undo" || verb == "redo") {
     expectWords(w, 0, verb);
     e.op = verb == "undo" ? Op::Undo : Op::Redo;
-  } else if (verb == "save" || verb == "load") {
-    expectWords(w, 1, verb + " FILE");
-    e.op = verb == "save" ? Op::Save : Op::Load;
+  } else if (verb == "save") {
+    expectWords(w, 1, "save FILE");
+    e.op = Op::Save;
     e.path = w[1];
+  } else if (verb == "load") {
+    if (w.size() < 2) throw Error("tf load takes a file and, for a list file, a preset Name: tf load FILE [NAME]");
+    e.op = Op::Load;
+    e.path = w[1];
+    for (std::size_t k = 2; k < w.size(); ++k) e.name += (k > 2 ? " " : "") + w[k];
   } else {
     throw Error("tf: unknown action '" + verb + "'; valid: " + usage);
   }

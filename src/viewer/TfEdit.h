@@ -14,8 +14,9 @@
 //   tf space NAME       the colour space (RGB, HSV, HSVWrap, Lab, CIELAB, Diverging, Step)
 //   tf undo, tf redo    the view's edit history
 //   tf save FILE        the function as a ParaView preset (io/TransferFunctionFile.h)
-//   tf load FILE        a preset file, as the panel's "load preset file": one that cannot
-//                       be read leaves the function as it was, with a message
+//   tf load FILE [NAME] a preset file, as the panel's "load preset file" (NAME: the preset
+//                       of that Name in a list file, spaces allowed; none: the first): one
+//                       that cannot be read leaves the function as it was, with a message
 // Each throws Error naming the action and what is valid (an index past the end, a
 // non-finite value); the nodes are unchanged then.
 #include <cstddef>
@@ -35,6 +36,7 @@ struct TfEdit {
   glm::dvec3 rgb{0.0};
   TransferFunction::ColorSpace space = TransferFunction::ColorSpace::RGB;
   std::string path;  // save, load
+  std::string name;  // load: the preset's Name in a list file (empty: the first)
 };
 
 // Parses the words after `tf` ("add 0.5 0.2"); Error "tf: ..." listing the actions.

@@ -241,9 +241,11 @@ void TfEditorPanel::drawControls(ViewState& state, const TransferFunctionNodes& 
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("visible range")) out.changes |= state.setRangeToVisible();
-  ImGui::InputText("##loadpath", loadPath_, sizeof loadPath_);
+  ImGui::InputTextWithHint("##loadpath", "preset file", loadPath_, sizeof loadPath_);
   ImGui::SameLine();
-  if (ImGui::Button("load preset file") && loadPath_[0]) out.load = std::string(loadPath_);
+  if (ImGui::Button("load preset file") && loadPath_[0])
+    out.load = std::pair<std::string, std::string>(loadPath_, loadName_);
+  ImGui::InputTextWithHint("##loadname", "Name in a list file (empty: the first)", loadName_, sizeof loadName_);
   ImGui::InputText("##savepath", path_, sizeof path_);
   ImGui::SameLine();
   if (ImGui::Button("save preset") && path_[0]) {

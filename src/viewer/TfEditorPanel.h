@@ -13,6 +13,7 @@
 // interactive scale until it settles.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "viewer/Histogram.h"
 #include "viewer/ViewState.h"
@@ -23,7 +24,8 @@ namespace ptvr::viewer {
 struct TfEditorRequests {
   Changes changes = kNoChange;
   bool interacting = false;                    // a point is being dragged
-  std::optional<std::string> load;             // `set tf` this preset or file
+  // "load preset file": the file and the preset's Name in it (empty: the first)
+  std::optional<std::pair<std::string, std::string>> load;
   std::string message;                         // an edit or save failed, or what was saved
 };
 
@@ -44,6 +46,7 @@ private:
   bool dragStarted_ = false;  // the drag has made its history step
   char path_[512] = "ptvr-tf.json";
   char loadPath_[512] = "";
+  char loadName_[256] = "";
 };
 
 }  // namespace ptvr::viewer

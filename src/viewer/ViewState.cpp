@@ -52,13 +52,24 @@ Changes ViewState::applyTf() {
 Changes ViewState::setTf(const std::string& nameOrFile) {
   TransferFunctionNodes nodes = loadTransferFunctionNodes(nameOrFile);  // Error names the preset
   if (nodes.name.empty()) nodes.name = nameOrFile;
-  TransferFunction tf = nodes.build();
+  return adoptTf(std::move(nodes), nameOrFile, false);
+}
+
+Changes ViewState::loadTf(const std::string& path, const std::string& presetName) {
+  if (presetName.empty()) return setTf(path);
+  // --tf reads a list file's first preset: another one counts as an edit, which
+  // camera-out saves to a file of its own.
+  return adoptTf(readParaViewPresetNodes(path, presetName), path, true);
+}
+
+Changes ViewState::adoptTf(TransferFunctionNodes nodes, const std::string& tfName, bool edited) {
+  TransferFunction tf = nodes.build();  // Error: nothing changes
   undo_.push_back(snapshot());
   redo_.clear();
   nodes_ = std::move(nodes);
   baseTf_ = std::move(tf);
-  tfName_ = nameOrFile;
-  tfEdited_ = false;
+  tfName_ = tfName;
+  tfEdited_ = edited;
   return applyTf();
 }
 
@@ -91,7 +102,7 @@ Changes ViewState::editTf(const TfEdit& edit) {
   if (edit.op == Op::Undo) return undoTf();
   if (edit.op == Op::Redo) return redoTf();
   if (edit.op == Op::Save) return saveTf(edit.path);
-  if (edit.op == Op::Load) return setTf(edit.path);
+  if (edit.op == Op::Load) return loadTf(edit.path, edit.name);
   TransferFunctionNodes nodes = tfNodes();
   applyTfEdit(nodes, edit);
   return setTfNodes(std::move(nodes));

@@ -72,6 +72,9 @@ public:
 
   // The typed setters; each validates (Error) and returns what changed.
   Changes setTf(const std::string& nameOrFile);
+  // A preset file; `presetName` picks one from a list file by its Name (empty: the first,
+  // as setTf). Error names the file (and the names it holds); nothing changes then.
+  Changes loadTf(const std::string& path, const std::string& presetName);
   Changes setOpacityScale(double scale);            // > 0: multiplies every attenuation
   Changes setRange(double lo, double hi);           // the transfer function's scalar range
   // The range of the mapped array over the mesh's vertices inside the view (its whole
@@ -154,6 +157,8 @@ private:
   void restore(const TfSnapshot& s);
   // Nodes in data units become the function: built first (an Error changes nothing).
   Changes commitTf(TransferFunctionNodes dataNodes);
+  // Loaded nodes in their own units become the function, one history step.
+  Changes adoptTf(TransferFunctionNodes nodes, const std::string& tfName, bool edited);
   Changes applyTf();
   Changes cameraChanged();
 

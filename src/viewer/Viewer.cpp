@@ -306,7 +306,7 @@ private:
       apply(r.changes);
     }
     for (const auto& [key, value] : r.sets) runGuarded([&] { set(key, value); });
-    if (r.loadTf) loadTf(*r.loadTf);
+    if (r.loadTf) loadTf(r.loadTf->first, r.loadTf->second);
     if (r.screenshot) runGuarded([&] { keyScreenshot(); });
     if (r.interactiveScale) {
       const bool interacting = scheduler_.interacting();
@@ -329,7 +329,9 @@ private:
   // view, renderer parameters, transfer function and background included.
   // An edited transfer function is saved first (<screenshot prefix>-tf-<n>.json), so
   // that the line's --tf is a file that holds it.
-  void loadTf(const std::string& path) override { runGuarded([&] { set("tf", path); }); }
+  void loadTf(const std::string& path, const std::string& presetName) override {
+    runGuarded([&] { apply(state_.loadTf(path, presetName)); });
+  }
   void cameraOut() override {
     if (state_.tfEdited()) {
       const std::string path = config_.screenshotPrefix + "-tf-" + std::to_string(++tfSaves_) + ".json";

@@ -31,7 +31,9 @@ struct Host : ScriptHost {
   void screenshot(const std::string& path) override { log.push_back("screenshot " + path); }
   void windowShot(const std::string& path) override { log.push_back("window-shot " + path); }
   void cameraOut() override { log.push_back("camera-out"); }
-  void loadTf(const std::string& path) override { log.push_back("load " + path); }
+  void loadTf(const std::string& path, const std::string& name) override {
+    log.push_back("load " + path + " " + name);
+  }
   void quit() override { log.push_back("quit"); }
   ViewState& state;
   std::vector<std::string> log;

@@ -149,3 +149,26 @@ TEST(TfEditTest, BadPresetKeepsThePreviousFunction) {
     EXPECT_EQ(f.state.tfNodes(), before);
   }
 }
+
+// A list file (as ParaView exports several presets): `tf load FILE NAME` picks one by its
+// Name, spaces included; since --tf would read the first, the view counts it as edited
+// (camera-out saves it). An unknown Name lists the ones the file has and changes nothing.
+TEST(TfEditTest, LoadPicksAPresetOfAListFileByName) {
+  Fixture f;
+  const std::string path = scratch("list.json").string();
+  std::ofstream(path) << R"([{"Name": "first", "RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1]},
+                             {"Name": "Blue Two", "ColorSpace": "Lab", "RGBPoints": [0, 0, 0, 1, 1, 0, 0, 1],
+                              "Points": [0, 0, 0.5, 0, 1, 0.5, 0.5, 0]}])";
+  const TfEdit e = edit("load " + path + " Blue Two");
+  EXPECT_EQ(e.name, "Blue Two");
+  f.state.editTf(e);
+  EXPECT_EQ(f.state.tfNodes().space, TransferFunction::ColorSpace::Lab);
+  EXPECT_NEAR(f.state.scene().tf.evaluate(20).a, 0.5, 1e-12);  // the range stays the view's
+  EXPECT_TRUE(f.state.tfEdited());
+  const auto before = f.state.tfNodes();
+  ptvr::test::expectError([&] { f.state.editTf(edit("load " + path + " nope")); }, {"'first', 'Blue Two'"});
+  EXPECT_EQ(f.state.tfNodes(), before);
+  f.state.editTf(edit("load " + path));  // no Name: the first, which --tf reads
+  EXPECT_FALSE(f.state.tfEdited());
+  EXPECT_EQ(f.state.viewArgs(false).tf, path);
+}
