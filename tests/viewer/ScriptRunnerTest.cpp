@@ -98,3 +98,14 @@ TEST(ScriptRunnerTest, ErrorsWhileRunningNameTheLine) {
     EXPECT_STREQ(e.what(), "b.txt:1: sorter: unknown sorter 'bogo'; valid: radix");
   }
 }
+
+// `tf` edits go to the state (and the host carries out what changed); `tf load` goes to
+// the host, which loads the way the panel does (a bad file: a message, the session goes on).
+TEST(ScriptRunnerTest, TfEditsReachTheStateAndLoadsTheHost) {
+  Session s;
+  const std::size_t n = s.state.tfNodes().opacity.size();
+  ScriptRunner r(parseScript("tf add 0.5 0.25\ntf load list.json Cool to Warm\n", "s.txt", s.renderers));
+  EXPECT_EQ(s.runAll(r), 2);
+  EXPECT_EQ(s.state.tfNodes().opacity.size(), n + 1);
+  EXPECT_EQ(s.host.log, (std::vector<std::string>{"apply " + std::to_string(kImage), "load list.json Cool to Warm"}));
+}
