@@ -13,6 +13,7 @@
 #include "../gl/GLTestFixture.h"
 #include "StageTestScenes.h"
 #include "integration/PartialPreintegration.h"
+#include "render/Counters.h"
 #include "stages/IntegrationTables.h"
 
 namespace ptvr {
@@ -78,6 +79,43 @@ TEST_P(IntegrationTablesGLTest, ThePreintegrationTableIsRebuiltOnlyWhenItsInputs
   const auto b = table(test::slabTf(1.0, {1, 0, 0}), newValues);
   EXPECT_TRUE(rebuilt(newValues));
   EXPECT_EQ(b.texture.id(), texture);  // refilled, not remade
+}
+
+// A frame of an interaction (mayLag) after a build slower than a frame: it draws with the
+// last table, marked "tf tables pending", while the new one builds; a frame that may not
+// lag waits for it and holds the new function's table.
+TEST_P(IntegrationTablesGLTest, AFrameThatMayLagDrawsWithTheLastTableWhileTheNextBuilds) {
+  TetMesh mesh = test::unitCube(2);
+  IntegrationTables tables(kOwner);
+  const TransferFunction tf = test::slabTf(), red = test::slabTf(1.0, {1, 0, 0});
+  FrameStats first, lagging, exact;
+  const auto a = tables.preintegration(mesh, 0, tf, first, /*mayLag=*/true);  // nothing yet: built here
+  double seconds = 0;
+  for (const auto& [name, s] : first.phases)
+    if (name == "preint table") seconds = s;
+  if (seconds <= 1.0 / 30.0) GTEST_SKIP() << "the table built in " << seconds << " s, within a frame: no lag";
+  const auto texels = [&](const IntegrationTables::Preintegration& p, std::size_t n) {
+    std::vector<glm::vec4> t(n);
+    glGetTextureImage(p.texture.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(n * sizeof(glm::vec4)), t.data());
+    return t;
+  };
+  const ScalarRange range = mesh.range(0);
+  double longest = 0;
+  for (const Tet& t : mesh.tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        longest = std::max(longest, double(glm::distance(mesh.positions[t[i]], mesh.positions[t[j]])));
+  const ppi::PreintegrationTable old(tf, range.lo, range.hi, longest), now(red, range.lo, range.hi, longest);
+  const std::size_t n = old.texels().size();
+  EXPECT_EQ(texels(a, n), old.texels());
+
+  const auto b = tables.preintegration(mesh, 0, red, lagging, /*mayLag=*/true);
+  EXPECT_EQ(test::counter(lagging, counter::kTfTablesPending), 1.0);
+  EXPECT_EQ(texels(b, n), old.texels());  // the last table, while the red one builds
+
+  const auto c = tables.preintegration(mesh, 0, red, exact, /*mayLag=*/false);
+  for (const auto& [name, value] : exact.counters) EXPECT_NE(name, counter::kTfTablesPending);
+  EXPECT_EQ(texels(c, n), now.texels());
 }
 
 PTVR_INSTANTIATE_BACKENDS(IntegrationTablesGLTest);
