@@ -172,3 +172,38 @@ TEST(TfEditTest, LoadPicksAPresetOfAListFileByName) {
   EXPECT_FALSE(f.state.tfEdited());
   EXPECT_EQ(f.state.viewArgs(false).tf, path);
 }
+
+// "visible range": the mapped array's range over the vertices inside the view; the whole
+// range when none is inside.
+TEST(TfEditTest, VisibleRangeIsTheRangeInsideTheView) {
+  RendererEntries entries = viewer::test::testRenderers();
+  TetMesh mesh;
+  // Two tets far apart along x: values 1..4 near x = 0, 50..80 near x = 100.
+  mesh.setWorldPositions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                          {100, 0, 0}, {101, 0, 0}, {100, 1, 0}, {100, 0, 1}});
+  mesh.tets = {{0, 1, 2, 3}, {4, 5, 6, 7}};
+  mesh.arrays = {{"a", {1.f, 2.f, 3.f, 4.f, 50.f, 60.f, 70.f, 80.f}}};
+  auto viewFrom = [&](const Camera& camera) {
+    ViewStart start;
+    start.scene.mesh = &mesh;
+    start.scene.camera = camera;
+    start.scene.tf = loadTransferFunction("default");
+    start.scene.tf.rescale(1, 80);
+    start.defaultCamera = camera;
+    start.renderer = "gpu";
+    ViewState state(start, ViewChoices{&entries, {"radix"}});
+    state.setRangeToVisible();
+    return std::pair(state.rangeLo(), state.rangeHi());
+  };
+  EXPECT_EQ(viewFrom(Camera::reset(mesh.bounds())), std::pair(1.0, 80.0));  // all in view
+  Camera near;  // 10 units above the first tet, a 10° view: x in about [-0.6, 1.2]
+  near.position = {0.3, 0.3, 10};
+  near.focalPoint = {0.3, 0.3, 0};
+  near.viewAngle = 10;
+  near.resetClippingRange(mesh.bounds());
+  EXPECT_EQ(viewFrom(near), std::pair(1.0, 4.0));
+  Camera away = near;  // looking away from the mesh: nothing inside, the whole range
+  away.focalPoint = {0.3, 0.3, 20};
+  away.resetClippingRange(mesh.bounds());
+  EXPECT_EQ(viewFrom(away), std::pair(1.0, 80.0));
+}
