@@ -245,7 +245,7 @@ void TfEditorPanel::drawControls(ViewState& state, const TransferFunctionNodes& 
   ImGui::SameLine();
   if (ImGui::Button("load preset file") && loadPath_[0])
     out.load = std::pair<std::string, std::string>(loadPath_, loadName_);
-  ImGui::InputTextWithHint("##loadname", "Name in a list file (empty: the first)", loadName_, sizeof loadName_);
+  ImGui::InputTextWithHint("##loadname", "Name (list files; empty: first)", loadName_, sizeof loadName_);
   ImGui::InputText("##savepath", path_, sizeof path_);
   ImGui::SameLine();
   if (ImGui::Button("save preset") && path_[0]) {
