@@ -18,6 +18,18 @@ ptvr_add_test(ptvr_io_vtu_test LABELS cpu SOURCES VtuAppendedReaderTest.cpp
 # ParaView preset JSON and the shipped presets (io/TransferFunctionFile.h).
 ptvr_add_test(ptvr_io_transfer_function_test LABELS cpu SOURCES TransferFunctionFileTest.cpp
   LIBS ptvr_io)
+# ptvr's colour lookup against VTK's vtkColorTransferFunction over ParaView 5.11 presets
+# (tests/io/data): VTK's rendering module is linked here only, never by a ptvr library.
+find_package(VTK 9 REQUIRED COMPONENTS RenderingCore)
+ptvr_add_test(ptvr_io_vtk_color_lookup_test LABELS cpu SOURCES VtkColorLookupTest.cpp
+  LIBS ptvr_io VTK::RenderingCore nlohmann_json::nlohmann_json)
+# Writing presets: round trips, and every file checked against ParaView's format
+# (tests/common/ParaViewPresetFormat.h); ptvr_check_preset checks a file for the viewer's
+# scripted tests.
+ptvr_add_test(ptvr_io_preset_writer_test LABELS cpu SOURCES PresetWriterTest.cpp
+  LIBS ptvr_io nlohmann_json::nlohmann_json)
+add_executable(ptvr_check_preset check_preset.cpp)
+target_link_libraries(ptvr_check_preset PRIVATE nlohmann_json::nlohmann_json ptvr_warnings)
 if(PTVR_BUILD_BENCHMARKS)
   # Not a test: a .vtu's load, ptvr's decoder beside VTK's (`ptvr_vtu_load_bench FILE [runs]`).
   add_executable(ptvr_vtu_load_bench VtuLoadBench.cpp)
