@@ -37,12 +37,12 @@ fi
 root="${1:-$(cd "$(dirname "$0")/.." && pwd)}"
 
 # Lowest first: mesh model -> files, GL and the GL-free culling and integration math ->
-# sorters -> renderer interface -> the renderers' shared stages and the options ->
+# sorters and bricks (the k-d partition of a mesh) -> renderer interface -> the renderers' shared stages and the options ->
 # renderers -> playback -> front ends.
 LAYERS=(
   "core"
   "io gl image culling integration"
-  "sort"
+  "sort bricks"
   "sort/gl"
   "render"
   "stages scene"
@@ -55,7 +55,7 @@ LAYERS=(
 # Files whose module is not their folder's (none today; "path module" per line).
 FILE_MODULES=()
 GL_MODULES="gl sort/gl"
-GL_FREE="core io image culling integration sort render scene reference play bench"
+GL_FREE="core io image culling integration sort bricks render scene reference play bench"
 GL_HEADERS='<(GL|EGL|GLES[0-9]*|GLFW|KHR)/|<(GL/)?osmesa\.h>'
 CORE_FORBIDDEN='<(nlohmann|vtk|CLI|OpenImageIO|imgui)[/.]|"ptvr_(presets|shaders)\.h"'
 

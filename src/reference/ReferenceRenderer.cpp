@@ -1,15 +1,13 @@
 #include "reference/ReferenceRenderer.h"
 
-#include <atomic>
-#include <chrono>
-#include <cstdio>
-#include <mutex>
+#include <algorithm>
+#include <cstdint>
 
 #include <omp.h>
-#include <unistd.h>
 
 #include "core/Clock.h"
 #include "core/Error.h"
+#include "core/ProgressMeter.h"
 #include "render/Counters.h"
 #include "reference/TetRayCaster.h"
 
@@ -18,37 +16,6 @@ namespace ptvr {
 namespace {
 
 constexpr int kTile = 16;
-
-// Percentage of tiles done on stderr: redrawn in place on a terminal (at most ~10 times a
-// second), one line per 10% otherwise.
-class Progress {
-public:
-  Progress(bool enabled, int total) : enabled_(enabled), tty_(isatty(2) != 0), total_(total) {}
-  void tileDone() {
-    if (!enabled_) return;
-    const int done = ++done_;
-    const int percent = done * 100 / total_;
-    std::lock_guard lock(mutex_);
-    if (tty_) {
-      if (percent == lastPercent_ || (secondsSince(last_) < 0.1 && done != total_)) return;
-      std::fprintf(stderr, "\rreference: %3d%% (%d/%d tiles)%s", percent, done, total_,
-                   done == total_ ? "\n" : "");
-    } else {
-      if (percent / 10 == lastPercent_ / 10) return;
-      std::fprintf(stderr, "reference: %d%% (%d/%d tiles)\n", percent, done, total_);
-    }
-    lastPercent_ = percent;
-    last_ = Clock::now();
-  }
-
-private:
-  bool enabled_, tty_;
-  int total_;
-  std::atomic<int> done_{0};
-  std::mutex mutex_;
-  int lastPercent_ = -1;
-  Clock::time_point last_ = Clock::now();
-};
 
 }  // namespace
 
@@ -66,7 +33,7 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
   ImageRGBA image(scene.width, scene.height);
   const int tilesX = (scene.width + kTile - 1) / kTile, tilesY = (scene.height + kTile - 1) / kTile;
   const int tiles = tilesX * tilesY;
-  Progress progress(options_.progress, tiles);
+  ProgressMeter progress(options_.progress, "reference", std::uint64_t(tiles), "tiles");
   reference::TraceCounters total;
   // Rays in the mesh's local coordinates: the camera shifted by −origin in double, so a
   // mesh at 1e7 keeps the precision of its float offsets.
@@ -87,7 +54,7 @@ ImageRGBA ReferenceRenderer::render(const Scene& scene, FrameStats& stats) {
           float* p = image.at(x, y);
           for (int k = 0; k < 4; ++k) p[k] = static_cast<float>(c[k]);
         }
-      progress.tileDone();
+      progress.advance();
     }
 #pragma omp critical(ptvr_reference_counters)
     total += counters;

@@ -1,0 +1,60 @@
+#pragma once
+// How big a brick may be: at most N cells (`--brick-cells N`), or at most SIZE bytes of
+// what stays resident on the GPU (`--gpu-memory SIZE`, e.g. 256M), counted with the
+// per-cell and per-vertex costs of the GL renderers' buffers (GpuFootprint). Without
+// either, there is no limit: the mesh is one brick.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "core/TetMesh.h"
+
+namespace ptvr::bricks {
+
+// What the budget options say, as given (filled by a front end, checked by brickBudget).
+struct BudgetOptions {
+  std::optional<std::size_t> brickCells;  // --brick-cells N
+  std::optional<std::string> gpuMemory;   // --gpu-memory SIZE
+  bool given() const { return brickCells || gpuMemory; }
+};
+
+// The bytes a brick keeps on the GPU while it is drawn, per cell and per vertex: the
+// cells as uvec4 (16) and the visibility order (4) per cell (stages/MeshUpload,
+// stages/OrderStage); positions as vec4 (16) and the scalars twice (8, the two upload
+// slots) per vertex. Lit iso-surfaces add a vec4 gradient per vertex, not counted here.
+struct GpuFootprint {
+  static constexpr double kPerCell = 16 + 4;
+  static constexpr double kPerVertex = 16 + 2 * 4;
+  static double bytes(std::size_t cells, std::size_t vertices) {
+    return kPerCell * double(cells) + kPerVertex * double(vertices);
+  }
+};
+
+// A brick fits when perCell·cells + perVertex·vertices ≤ limit.
+struct Budget {
+  double perCell = 1, perVertex = 0;
+  double limit = 0;           // 0: no limit
+  std::string description;    // "1000000 cells (--brick-cells)", for reports
+  bool unlimited() const { return limit <= 0; }
+  double cost(std::size_t cells, std::size_t vertices) const {
+    return perCell * double(cells) + perVertex * double(vertices);
+  }
+  bool fits(std::size_t cells, std::size_t vertices) const {
+    return unlimited() || cost(cells, vertices) <= limit;
+  }
+};
+
+// "256M", "1.5G", "4096", "64KiB": bytes (K, M, G, T are powers of 1024; an optional
+// trailing "B" or "iB"). Throws Error naming `option` for anything else or for zero.
+std::size_t parseByteSize(const std::string& option, const std::string& text);
+
+// The budget the options ask for; throws Error naming the option when both are given,
+// when --brick-cells is 0, or when --gpu-memory holds less than one cell.
+Budget makeBudget(const BudgetOptions& options);
+
+// The bytes per tetrahedron `mesh` costs on the GPU (GpuFootprint) and on the host
+// (positions, cells and every point array, as TetMesh stores them).
+double gpuBytesPerTet(const TetMesh& mesh);
+double hostBytesPerTet(const TetMesh& mesh);
+
+}  // namespace ptvr::bricks

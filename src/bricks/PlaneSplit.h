@@ -1,0 +1,34 @@
+#pragma once
+// One step of the brick partition: a mesh cut in two at an axis-aligned plane, exactly.
+// Cells entirely on one side (vertices on the plane allowed) go to that side whole; cells
+// across it are clipped (bricks/TetClip.h). A new vertex lies on the plane, on its cut
+// edge, with every point array interpolated linearly along the edge, so the field is the
+// same function on both meshes; cells around a cut edge share the new vertex, so each
+// side's cells stay face-conforming.
+#include <cstddef>
+
+#include "core/TetMesh.h"
+
+namespace ptvr::bricks {
+
+// An axis-aligned plane in the mesh's local (origin-relative, float) coordinates.
+struct AxisPlane {
+  int axis = 0;      // 0, 1, 2: x, y, z
+  float value = 0;   // a float, so that new vertices lie on the plane exactly
+};
+
+struct SplitResult {
+  TetMesh below, above;             // positions[axis] ≤ value and ≥ value
+  std::size_t cutCells = 0;         // cells of the input that were clipped
+  std::size_t newVertices = 0;      // cut edges
+  std::size_t slivers = 0;          // pieces of a non-flat cell with |volume| < kSliverRatio of it
+  double minPieceRatio = 1;         // the smallest |piece volume| / |cell volume| seen
+  static constexpr double kSliverRatio = 1e-9;
+};
+
+// Splits `mesh` at `plane`; `parallel` runs its loops with OpenMP (off when the caller
+// already runs splits in parallel). Deterministic: the output does not depend on the
+// thread count. The two meshes keep `mesh`'s origin, array names and source path.
+SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool parallel);
+
+}  // namespace ptvr::bricks
