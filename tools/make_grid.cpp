@@ -2,7 +2,6 @@
 // N³ grid of unit cubes (6 tetrahedra per cube, ~6N³ cells; N = 55 gives 998,250), with a
 // smooth scalar field, as a .vtu that `ptvr render` and `ptvr bench` read like any mesh.
 //   ptvr_make_grid 55 /tmp/kuhn55.vtu
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -27,17 +26,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const int ni = int(n);
-    ptvr::TetMesh mesh = ptvr::testing::kuhnGrid(ni, ni, ni);
-    const double c = 0.5 * double(n);
-    auto& field = mesh.arrays[0];
-    field.name = "field";
-    for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-      const glm::dvec3 p = mesh.worldPosition(std::uint32_t(v));
-      const double r = glm::length(p - glm::dvec3(c)) / c;  // 0 at the centre, ~1.7 at corners
-      const double wave = std::sin(6.0 * p.x / c) * std::cos(5.0 * p.y / c) * std::sin(4.0 * p.z / c);
-      field.values[v] = float(std::exp(-2.0 * r * r) + 0.25 * wave);
-    }
+    ptvr::TetMesh mesh = ptvr::testing::benchGrid(int(n));
     mesh.sourcePath = argv[2];
     ptvr::writeVtu(mesh, argv[2]);
     std::fprintf(stderr, "ptvr_make_grid: wrote %zu tetrahedra, %zu vertices to %s\n",

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/TetMesh.h"
@@ -56,6 +57,22 @@ inline TetMesh kuhnGrid(int nx, int ny, int nz, double spacing = 1.0,
   for (std::size_t v = 0; v < world.size(); ++v) m.arrays[0].values[v] = float(world[v].x);
   m.sourcePath = "<kuhnGrid>";
   return m;
+}
+
+// The grid `ptvr_make_grid N` writes: kuhnGrid(n, n, n) with the scalar 'field' = a
+// radial falloff from the centre plus two waves, in [0,1]-ish.
+inline TetMesh benchGrid(int n) {
+  TetMesh mesh = kuhnGrid(n, n, n);
+  const double c = 0.5 * double(n);
+  auto& field = mesh.arrays[0];
+  field.name = "field";
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+    const glm::dvec3 p = mesh.worldPosition(std::uint32_t(v));
+    const double r = glm::length(p - glm::dvec3(c)) / c;  // 0 at the centre, ~1.7 at corners
+    const double wave = std::sin(6.0 * p.x / c) * std::cos(5.0 * p.y / c) * std::sin(4.0 * p.z / c);
+    field.values[v] = float(std::exp(-2.0 * r * r) + 0.25 * wave);
+  }
+  return mesh;
 }
 
 // A cubic Kuhn grid with about `cells` cells (6k³), built once per size and kept for the

@@ -58,9 +58,11 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
   if (partition.bricks.size() <= kListedBricks) {
     for (std::size_t i = 0; i < partition.bricks.size(); ++i) {
       const Brick& b = partition.bricks[i];
-      row(i == 0 ? "brick cells" : "", "#" + std::to_string(i) + ": " + withCommas(b.mesh->cellCount()) +
-                                           " cells, " + withCommas(b.mesh->vertexCount()) + " vertices, " +
-                                           box(b));
+      // Built with appends: `"#" + string` trips GCC 12's -Wrestrict false positive.
+      std::string line = "#";
+      line += std::to_string(i) + ": " + withCommas(b.mesh->cellCount()) + " cells, " +
+              withCommas(b.mesh->vertexCount()) + " vertices, " + box(b);
+      row(i == 0 ? "brick cells" : "", line);
     }
   } else {
     std::vector<std::size_t> sorted = counts;

@@ -1,0 +1,68 @@
+// bricks/PlaneSplit.h on whole meshes: a turned grid cut by an axis plane keeps its volume,
+// its boundary (the only new boundary faces lie on the plane), face conformity on each
+// side, a linear field exactly at the new vertices, and does not depend on the threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bricks/PlaneSplit.h"
+#include "BrickChecks.h"
+
+namespace ptvr::bricks {
+namespace {
+
+constexpr double kInf = 1e300;
+
+TEST(PlaneSplit, ATurnedGridKeepsVolumeBoundaryConformityAndALinearField) {
+  const TetMesh m = test::turnedGrid(6, /*linear=*/true);
+  for (int axis = 0; axis < 3; ++axis) {
+    const AxisPlane plane{axis, 0.37f};  // through the middle, off every vertex
+    const SplitResult r = splitAtPlane(m, plane, true);
+    EXPECT_GT(r.cutCells, 20u) << "axis " << axis;
+    EXPECT_EQ(r.slivers, 0u);
+    const double v = test::totalVolume(m);
+    EXPECT_NEAR(test::totalVolume(r.below) + test::totalVolume(r.above), v, 1e-5 * v);
+    for (const TetMesh* side : {&r.below, &r.above}) {
+      const double sign = side == &r.below ? -1 : 1;
+      for (const glm::vec3& p : side->positions) EXPECT_GE(sign * (p[axis] - plane.value), 0.f);
+      EXPECT_EQ(side->quality().nonManifoldFaces, 0u);
+      // Pieces keep the cells' orientation (the grid's cells all have one sign).
+      EXPECT_EQ(side->quality().negative == 0, m.quality().negative == 0);
+      EXPECT_EQ(side->quality().positive == 0, m.quality().positive == 0);
+      EXPECT_EQ(side->quality().degenerate, 0u);
+      // A linear field is exact under linear interpolation along the cut edges.
+      for (std::size_t k = 0; k < side->vertexCount(); ++k) {
+        const glm::dvec3 w = side->worldPosition(std::uint32_t(k));
+        EXPECT_NEAR(side->arrays[0].values[k], 2 * w.x - w.y + 3 * w.z, 2e-5);
+      }
+    }
+    // Boundary off the plane: exactly the mesh's own boundary, no new faces inside a side.
+    glm::dvec3 lo(-kInf), hi(kInf);
+    lo[axis] = hi[axis] = m.origin[axis] + double(plane.value);
+    const double boundary = test::boundaryAreaOffBox(m, glm::dvec3(-kInf), glm::dvec3(kInf), 0);
+    const double split = test::boundaryAreaOffBox(r.below, lo, hi, 1e-6) +
+                         test::boundaryAreaOffBox(r.above, lo, hi, 1e-6);
+    EXPECT_NEAR(split, boundary, 1e-5 * boundary) << "axis " << axis;
+  }
+}
+
+TEST(PlaneSplit, TheResultDoesNotDependOnTheThreads) {
+  const TetMesh m = test::turnedGrid(7);
+  const AxisPlane plane{1, -0.8f};
+  const SplitResult a = splitAtPlane(m, plane, false), b = splitAtPlane(m, plane, true);
+  EXPECT_EQ(a.below.tets, b.below.tets);
+  EXPECT_EQ(a.above.tets, b.above.tets);
+  EXPECT_EQ(a.below.positions, b.below.positions);
+  EXPECT_EQ(a.above.arrays[0].values, b.above.arrays[0].values);
+}
+
+TEST(PlaneSplit, APlaneThroughVerticesCutsNothing) {
+  const TetMesh m = testing::benchGrid(4);  // vertices at whole coordinates
+  const SplitResult r = splitAtPlane(m, {2, 2.0f - float(m.origin.z)}, true);
+  EXPECT_EQ(r.cutCells, 0u);
+  EXPECT_EQ(r.below.cellCount() + r.above.cellCount(), m.cellCount());
+  EXPECT_EQ(r.below.cellCount(), r.above.cellCount());
+}
+
+}  // namespace
+}  // namespace ptvr::bricks
