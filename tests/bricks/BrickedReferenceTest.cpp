@@ -68,6 +68,8 @@ void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t 
       compositeOver(bricked, renderer.render(scene, stats));
     }
     const ImageDiff d = compareImages(whole, bricked);
+    std::printf("%s %s: RMSE %.3g, max %.3g\n", name.c_str(), parallel ? "parallel" : "perspective", d.rmse,
+                d.maxAbs);
     double alpha = 0;
     for (std::size_t i = 3; i < whole.pixels.size(); i += 4) alpha += whole.pixels[i];
     EXPECT_GT(alpha / double(kSize * kSize), 0.05) << name << ": the image shows something";
