@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/TetMesh.h"
@@ -73,6 +74,20 @@ inline TetMesh benchGrid(int n) {
     field.values[v] = float(std::exp(-2.0 * r * r) + 0.25 * wave);
   }
   return mesh;
+}
+
+// benchGrid(n) turned by 20° about z, then 35° about x: no plane of vertices is
+// axis-aligned, so axis-aligned cuts (bricks) clip cells everywhere.
+inline TetMesh turnedBenchGrid(int n) {
+  TetMesh m = benchGrid(n);
+  const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), 0.61, glm::dvec3(1, 0, 0)), 0.35,
+                                   glm::dvec3(0, 0, 1));
+  std::vector<glm::dvec3> world(m.vertexCount());
+  for (std::size_t v = 0; v < world.size(); ++v)
+    world[v] = glm::dvec3(r * glm::dvec4(m.worldPosition(std::uint32_t(v)), 1.0));
+  m.setWorldPositions(world);
+  m.invalidate();
+  return m;
 }
 
 // A cubic Kuhn grid with about `cells` cells (6k³), built once per size and kept for the

@@ -44,8 +44,11 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
   row("cells added by clipping", withCommas(s.cellsAdded()) + " (+" + num(added, "%.2f") + "%): " +
                                      withCommas(s.cutCells) + " cells cut, " + withCommas(s.newVertices) +
                                      " vertices made on cut edges");
-  row("slivers", withCommas(s.slivers) + " pieces under " + num(SplitResult::kSliverRatio) +
-                     " of their cell's volume (smallest piece " + num(s.minPieceRatio, "%.3g") + " of its cell)");
+  if (s.cutCells == 0)
+    row("slivers", "none (no cell was cut)");
+  else
+    row("slivers", withCommas(s.slivers) + " pieces under " + num(SplitResult::kSliverRatio) +
+                       " of their cell's volume (smallest piece " + num(s.minPieceRatio, "%.3g") + " of its cell)");
   std::vector<std::size_t> counts;
   double hostBytes = 0, gpuBytes = 0, largestGpu = 0;
   for (const Brick& b : partition.bricks) {

@@ -1,7 +1,7 @@
 # The shared options (ptvr_scene) as CLI11 options, for every render-like command.
 add_library(ptvr_cli_options STATIC Options.cpp)
 target_include_directories(ptvr_cli_options PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_cli_options PUBLIC ptvr_scene ptvr_io ptvr_render ptvr_sort ptvr_core
+target_link_libraries(ptvr_cli_options PUBLIC ptvr_scene ptvr_bricks ptvr_io ptvr_render ptvr_sort ptvr_core
   CLI11::CLI11 PRIVATE ptvr_warnings)
 
 # The `ptvr` command: thin mains over the libraries.

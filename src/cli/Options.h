@@ -3,6 +3,7 @@
 // every render-like command adds, and the help texts they share.
 #include <CLI/CLI.hpp>
 
+#include "bricks/BrickBudget.h"
 #include "scene/OptionParse.h"
 #include "scene/ViewOptions.h"
 
@@ -11,6 +12,9 @@ namespace ptvr::cli {
 // Adds the mesh positional argument and its options (--q, --format, --array, --time-step,
 // --sanitize).
 void addMeshOptions(CLI::App& app, scene::MeshOptions& mesh);
+// Adds --brick-cells and --gpu-memory, the size of the bricks a mesh is cut into
+// (bricks/BrickBudget.h).
+void addBrickOptions(CLI::App& app, bricks::BudgetOptions& budget);
 // Adds every shared render option (camera, TF, size, renderer, backend, ...).
 void addViewOptions(CLI::App& app, scene::ViewOptions& view);
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/TetMesh.h"
@@ -67,20 +66,15 @@ inline std::optional<double> fieldAt(const TetMesh& m, const glm::dvec3& x, doub
   return value;
 }
 
-// benchGrid(n) turned by 20° about z and 35° about x (so axis planes cut its cells), with
-// the bench field, or a linear field when `linear` (2x − y + 3z, exact under interpolation).
+// testing::turnedBenchGrid(n) (axis planes cut its cells), with the bench field, or a
+// linear field when `linear` (2x − y + 3z, exact under linear interpolation).
 inline TetMesh turnedGrid(int n, bool linear = false) {
-  TetMesh m = testing::benchGrid(n);
-  const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), 0.61, glm::dvec3(1, 0, 0)), 0.35,
-                                   glm::dvec3(0, 0, 1));
-  std::vector<glm::dvec3> world(m.vertexCount());
-  for (std::size_t v = 0; v < world.size(); ++v)
-    world[v] = glm::dvec3(r * glm::dvec4(m.worldPosition(std::uint32_t(v)), 1.0));
-  m.setWorldPositions(world);
+  TetMesh m = testing::turnedBenchGrid(n);
   if (linear)
-    for (std::size_t v = 0; v < world.size(); ++v)
-      m.arrays[0].values[v] = float(2 * world[v].x - world[v].y + 3 * world[v].z);
-  m.invalidate();
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+      const glm::dvec3 w = m.worldPosition(std::uint32_t(v));
+      m.arrays[0].values[v] = float(2 * w.x - w.y + 3 * w.z);
+    }
   m.sourcePath = "<turnedGrid>";
   return m;
 }
