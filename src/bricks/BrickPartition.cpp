@@ -151,7 +151,8 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
       p.stats.cutCells += r.cutCells;
       p.stats.newVertices += r.newVertices;
       p.stats.slivers += r.slivers;
-      p.stats.minPieceRatio = std::min(p.stats.minPieceRatio, r.minPieceRatio);
+      p.stats.minShapeRatio = std::min(p.stats.minShapeRatio, r.minShapeRatio);
+      p.stats.snappedVertices += r.snappedVertices;
       KdNode& node = p.nodes[std::size_t(w.node)];
       node.axis = o.plane.axis;
       node.split = o.plane.value;

@@ -47,8 +47,9 @@ struct PartitionStats {
   std::size_t cells = 0, vertices = 0;  // over all bricks
   std::size_t cutCells = 0;             // cells clipped at some plane (counted per cut)
   std::size_t newVertices = 0;          // vertices made on cut edges
-  std::size_t slivers = 0;              // pieces below SplitResult::kSliverRatio of their cell
-  double minPieceRatio = 1;             // smallest |piece volume| / |cell volume|
+  std::size_t snappedVertices = 0;      // vertices near a plane counted as on it
+  std::size_t slivers = 0;              // pieces under SplitResult::kSliverRatio of their cell's shape
+  double minShapeRatio = 1;             // smallest shape(piece) / shape(cell) (PlaneSplit.h)
   std::size_t overBudget = 0;           // bricks that could not be split to the budget
   double seconds = 0;
   std::size_t cellsAdded() const { return cells - sourceCells; }

@@ -48,7 +48,9 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
     row("slivers", "none (no cell was cut)");
   else
     row("slivers", withCommas(s.slivers) + " pieces under " + num(SplitResult::kSliverRatio) +
-                       " of their cell's volume (smallest piece " + num(s.minPieceRatio, "%.3g") + " of its cell)");
+                       " of their cell's shape, volume / longest edge³ (the worst " +
+                       num(s.minShapeRatio, "%.3g") + "); " + withCommas(s.snappedVertices) +
+                       " vertices within " + num(SplitResult::kSnapRatio) + " of a cut edge from a plane taken as on it");
   std::vector<std::size_t> counts;
   double hostBytes = 0, gpuBytes = 0, largestGpu = 0;
   for (const Brick& b : partition.bricks) {

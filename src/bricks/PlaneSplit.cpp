@@ -17,6 +17,14 @@ double volume6(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, co
   return glm::dot(b - a, glm::cross(c - a, e - a));
 }
 
+// |6·volume| / (longest edge)³: 0 for a flat cell, ~0.85 for a regular one.
+double shape(const glm::dvec3 (&p)[4], double volume) {
+  double longest = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) longest = std::max(longest, glm::length(p[i] - p[j]));
+  return longest > 0 ? std::abs(volume) / (longest * longest * longest) : 0;
+}
+
 // The input's vertices followed by the new ones (one per cut edge).
 struct Vertices {
   const TetMesh& mesh;
@@ -83,6 +91,24 @@ SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool paral
 #pragma omp parallel for if (parallel) schedule(static)
   for (std::int64_t v = 0; v < nv; ++v)
     d[std::size_t(v)] = double(mesh.positions[std::size_t(v)][axis]) - double(plane.value);
+  // Snapping (see PlaneSplit.h): a vertex that some crossing edge would be cut that close to
+  // is taken as on the plane, in every cell around it.
+  std::vector<std::uint8_t> snap(std::size_t(nv), 0);
+#pragma omp parallel for if (parallel) schedule(static)
+  for (std::int64_t c = 0; c < nc; ++c) {
+    const Tet& t = mesh.tets[std::size_t(c)];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double di = d[t[std::size_t(i)]], dj = d[t[std::size_t(j)]];
+        if (di * dj < 0 && std::abs(di) <= SplitResult::kSnapRatio * std::abs(di - dj)) {
+#pragma omp atomic write
+          snap[t[std::size_t(i)]] = 1;
+        }
+      }
+  }
+  std::size_t snapped = 0;
+  for (std::size_t v = 0; v < std::size_t(nv); ++v)
+    if (snap[v]) d[v] = 0, ++snapped;
   auto distances = [&](const Tet& t) {
     return std::array<double, 4>{d[t[0]], d[t[1]], d[t[2]], d[t[3]]};
   };
@@ -124,7 +150,7 @@ SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool paral
   struct Part {
     std::vector<Tet> below, above;
     std::size_t cut = 0, slivers = 0;
-    double minRatio = 1;
+    double minShape = 1;
   };
   std::vector<Part> parts(static_cast<std::size_t>(threads));
 #pragma omp parallel for if (parallel) schedule(static) num_threads(threads)
@@ -139,13 +165,16 @@ SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool paral
     }
     ++part.cut;
     const ClipPieces pieces = clipTet(t, dt, cutId);
-    const double parent = volume6(vs.at(t[0]), vs.at(t[1]), vs.at(t[2]), vs.at(t[3]));
+    const glm::dvec3 tp[4] = {vs.at(t[0]), vs.at(t[1]), vs.at(t[2]), vs.at(t[3])};
+    const double parent = volume6(tp[0], tp[1], tp[2], tp[3]);
+    const double parentShape = shape(tp, parent);
     auto keep = [&](ClipTet p, std::vector<Tet>& side) {
-      const double v = volume6(vs.at(p[0]), vs.at(p[1]), vs.at(p[2]), vs.at(p[3]));
+      const glm::dvec3 pp[4] = {vs.at(p[0]), vs.at(p[1]), vs.at(p[2]), vs.at(p[3])};
+      const double v = volume6(pp[0], pp[1], pp[2], pp[3]);
       if (v * parent < 0) std::swap(p[2], p[3]);  // the parent's orientation
-      if (parent != 0) {
-        const double ratio = std::abs(v / parent);
-        part.minRatio = std::min(part.minRatio, ratio);
+      if (parentShape > 0) {
+        const double ratio = shape(pp, v) / parentShape;
+        part.minShape = std::min(part.minShape, ratio);
         if (ratio < SplitResult::kSliverRatio) ++part.slivers;
       }
       side.push_back(p);
@@ -161,9 +190,10 @@ SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool paral
     aboveParts.push_back(std::move(p.above));
     r.cutCells += p.cut;
     r.slivers += p.slivers;
-    r.minPieceRatio = std::min(r.minPieceRatio, p.minRatio);
+    r.minShapeRatio = std::min(r.minShapeRatio, p.minShape);
   }
   r.newVertices = edges.size();
+  r.snappedVertices = snapped;
   r.below = compact(vs, concat(belowParts));
   r.above = compact(vs, concat(aboveParts));
   return r;

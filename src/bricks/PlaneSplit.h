@@ -21,9 +21,15 @@ struct SplitResult {
   TetMesh below, above;             // positions[axis] ≤ value and ≥ value
   std::size_t cutCells = 0;         // cells of the input that were clipped
   std::size_t newVertices = 0;      // cut edges
-  std::size_t slivers = 0;          // pieces of a non-flat cell with |volume| < kSliverRatio of it
-  double minPieceRatio = 1;         // the smallest |piece volume| / |cell volume| seen
-  static constexpr double kSliverRatio = 1e-9;
+  std::size_t snappedVertices = 0;  // vertices near the plane counted as on it
+  // Shape: q = |volume| / (longest edge)³; a piece is a sliver when its q is under
+  // kSliverRatio of its cell's. Snapping keeps every cut at least kSnapRatio of an edge
+  // from its ends, which bounds q(piece) / q(cell) below by about kSnapRatio² (a prism
+  // over a corner that small): kSliverRatio is a tenth of that.
+  std::size_t slivers = 0;
+  double minShapeRatio = 1;         // the smallest q(piece) / q(cell) seen
+  static constexpr double kSnapRatio = 1e-3;
+  static constexpr double kSliverRatio = 1e-7;
 };
 
 // Splits `mesh` at `plane`; `parallel` runs its loops with OpenMP (off when the caller

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "bricks/BrickPartition.h"
+#include "bricks/PlaneSplit.h"
 #include "core/Camera.h"
 #include "BrickChecks.h"
 
@@ -24,7 +25,8 @@ void expectPartitionOf(const TetMesh& source, const BrickPartition& p, std::size
   EXPECT_EQ(s.slivers, 0u);
   std::size_t cells = 0;
   double volume = 0, boundary = 0;
-  const double eps = 1e-5 * source.bounds().radius();
+  // Snapped vertices reach past a brick's box by kSnapRatio of an edge (≤ √3 in the grids).
+  const double eps = SplitResult::kSnapRatio * std::sqrt(3.0) + 1e-6 * source.bounds().radius();
   for (const Brick& b : p.bricks) {
     const TetMesh& m = *b.mesh;
     EXPECT_LE(m.cellCount(), maxCells);

@@ -24,7 +24,9 @@ TEST(PlaneSplit, ATurnedGridKeepsVolumeBoundaryConformityAndALinearField) {
     EXPECT_NEAR(test::totalVolume(r.below) + test::totalVolume(r.above), v, 1e-5 * v);
     for (const TetMesh* side : {&r.below, &r.above}) {
       const double sign = side == &r.below ? -1 : 1;
-      for (const glm::vec3& p : side->positions) EXPECT_GE(sign * (p[axis] - plane.value), 0.f);
+      // Snapped vertices reach past the plane by at most kSnapRatio of an edge (≤ √3 here).
+      const float reach = float(SplitResult::kSnapRatio * std::sqrt(3.0));
+      for (const glm::vec3& p : side->positions) EXPECT_GE(sign * (p[axis] - plane.value), -reach);
       EXPECT_EQ(side->quality().nonManifoldFaces, 0u);
       // Pieces keep the cells' orientation (the grid's cells all have one sign).
       EXPECT_EQ(side->quality().negative == 0, m.quality().negative == 0);
@@ -40,8 +42,9 @@ TEST(PlaneSplit, ATurnedGridKeepsVolumeBoundaryConformityAndALinearField) {
     glm::dvec3 lo(-kInf), hi(kInf);
     lo[axis] = hi[axis] = m.origin[axis] + double(plane.value);
     const double boundary = test::boundaryAreaOffBox(m, glm::dvec3(-kInf), glm::dvec3(kInf), 0);
-    const double split = test::boundaryAreaOffBox(r.below, lo, hi, 1e-6) +
-                         test::boundaryAreaOffBox(r.above, lo, hi, 1e-6);
+    const double reach = SplitResult::kSnapRatio * std::sqrt(3.0);
+    const double split = test::boundaryAreaOffBox(r.below, lo, hi, reach) +
+                         test::boundaryAreaOffBox(r.above, lo, hi, reach);
     EXPECT_NEAR(split, boundary, 1e-5 * boundary) << "axis " << axis;
   }
 }
