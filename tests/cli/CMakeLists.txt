@@ -45,6 +45,14 @@ endfunction()
 set(V "vertices: +")
 set(T "\ntetrahedra: +")
 ptvr_cli_info(bundled_post "${V}2,288${T}8,750" "${PROJECT_SOURCE_DIR}/meshes/post.vtk")
+# Bricks (issue #18): the partition's report, and the budget options' errors.
+ptvr_cli_info(bricks_post "\nbricks: +[0-9]+  \\(budget: 4000 cells \\(--brick-cells\\)\\)\ncells added by clipping: +[0-9,]+ .*\nbrick cells: +#0: [0-9,]+ cells.*\nhost bytes per tet: .*\nGPU bytes per tet: .*\npartition time: "
+  "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --brick-cells 4000)
+ptvr_cli_info(bricks_post_gpu_memory "\nbricks: +[0-9]+  \\(budget: 65536 GPU bytes \\(--gpu-memory 64K\\)\\)"
+  "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --gpu-memory 64K)
+ptvr_cli_error(gpu_memory_unit "--gpu-memory: '64Q' has an unknown unit 'Q'" info meshes/post.vtk --gpu-memory 64Q)
+ptvr_cli_error(two_brick_budgets "--brick-cells and --gpu-memory both size the bricks"
+  info meshes/post.vtk --gpu-memory 1M --brick-cells 4)
 if(EXISTS "${S}")
   ptvr_cli_info(spx "${V}2,896${T}12,936" "${S}/spx/spx.inp")
   ptvr_cli_info(vtkdata_post "${V}2,288${T}8,750" "${S}/vtkdata-post-tets/post.vtk")
