@@ -51,24 +51,42 @@ std::optional<AxisPlane> choosePlane(const TetMesh& m) {
   std::nth_element(centroids.begin(), mid, centroids.end());
   const float median = *mid;
 
-  std::vector<float> coords(m.vertexCount());
-  for (std::size_t v = 0; v < m.vertexCount(); ++v) coords[v] = m.positions[v][axis];
-  std::sort(coords.begin(), coords.end());
-  coords.erase(std::unique(coords.begin(), coords.end()), coords.end());
+  // The distinct vertex coordinates in a band around the median, widened until it holds
+  // the window each side (or reaches the bounds): all of them in the band, so that the
+  // neighbours of every coordinate but the band's first and last are its true neighbours.
+  const double extent = double(ext[axis]);
+  // Start as wide as the window would be were every coordinate distinct (unstructured
+  // meshes); a grid's repeated coordinates need a few doublings.
+  double half = extent * 2 * kPlaneWindow / double(std::max<std::size_t>(m.vertexCount(), 1));
+  std::vector<float> coords;
+  std::ptrdiff_t at = 0;
+  for (;;) {
+    coords.clear();
+    for (const glm::vec3& p : m.positions)
+      if (std::abs(double(p[axis]) - median) <= half) coords.push_back(p[axis]);
+    std::sort(coords.begin(), coords.end());
+    coords.erase(std::unique(coords.begin(), coords.end()), coords.end());
+    at = std::lower_bound(coords.begin(), coords.end(), median) - coords.begin();
+    const bool belowDone = at > kPlaneWindow || median - half <= box.lo[axis];
+    const bool aboveDone = std::ptrdiff_t(coords.size()) - at > kPlaneWindow + 1 || median + half >= box.hi[axis];
+    if ((belowDone && aboveDone) || half >= extent) break;
+    half *= 2;
+  }
   const auto n = std::ptrdiff_t(coords.size());
-  if (n < 3) return AxisPlane{axis, 0.5f * (box.lo[axis] + box.hi[axis])};
-  // Interior coordinates only (1 .. n-2), so that both sides keep cells.
-  const std::ptrdiff_t at = std::lower_bound(coords.begin(), coords.end(), median) - coords.begin();
-  const std::ptrdiff_t first = std::max<std::ptrdiff_t>(1, at - kPlaneWindow);
-  const std::ptrdiff_t last = std::min<std::ptrdiff_t>(n - 2, at + kPlaneWindow);
-  std::ptrdiff_t best = std::clamp<std::ptrdiff_t>(at, 1, n - 2);
+  // Interior coordinates only (1 .. n-2, and never the bounds), so that both sides keep cells.
+  auto interior = [&](std::ptrdiff_t k) {
+    return k >= 1 && k <= n - 2 && coords[std::size_t(k)] > box.lo[axis] && coords[std::size_t(k)] < box.hi[axis];
+  };
+  std::ptrdiff_t best = -1;
   double bestGap = -1, bestOff = 0;
-  for (std::ptrdiff_t k = first; k <= last; ++k) {
+  for (std::ptrdiff_t k = at - kPlaneWindow; k <= at + kPlaneWindow; ++k) {
+    if (!interior(k)) continue;
     const std::size_t i = std::size_t(k);
     const double gap = std::min(double(coords[i]) - coords[i - 1], double(coords[i + 1]) - coords[i]);
     const double off = std::abs(double(coords[i]) - median);
     if (gap > bestGap || (gap == bestGap && off < bestOff)) best = k, bestGap = gap, bestOff = off;
   }
+  if (best < 0) return AxisPlane{axis, 0.5f * (box.lo[axis] + box.hi[axis])};
   return AxisPlane{axis, coords[std::size_t(best)]};
 }
 
