@@ -134,20 +134,32 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
   p.stats.sourceCells = mesh->cellCount();
   p.stats.sourceVertices = mesh->vertexCount();
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  ProgressMeter progress(options.progress && !budget.fits(mesh->cellCount(), mesh->vertexCount()),
-                         "bricks", mesh->cellCount(), "cells placed");
+  // Progress by levels of the tree, each level's share by the cells of the nodes done:
+  // the levels a halving budget needs, plus one for what clipping adds. Past them it waits
+  // at 99%; the last unit is the end.
+  const bool split = !budget.fits(mesh->cellCount(), mesh->vertexCount());
+  const double ratio = split ? budget.cost(mesh->cellCount(), mesh->vertexCount()) / budget.limit : 1;
+  const int levels = 1 + int(std::ceil(std::log2(std::max(ratio, 1.0))));
+  constexpr std::uint64_t kPerLevel = 1000;
+  ProgressMeter progress(options.progress && split, "bricks", kPerLevel * std::uint64_t(levels) + 1, "");
 
   p.nodes.emplace_back();
   std::vector<Work> level;
   level.push_back({mesh, nullptr, 0, vertexBox(*mesh)});
   const std::string source = mesh->sourcePath;
   mesh.reset();
-  while (!level.empty()) {
+  for (int depth = 0; !level.empty(); ++depth) {
     std::vector<Outcome> outcomes(level.size());
     const bool nodesInParallel = level.size() >= std::size_t(threads);
+    double levelCells = 0;
+    for (const Work& w : level) levelCells += double(w.mesh->cellCount());
 #pragma omp parallel for if (nodesInParallel) schedule(dynamic, 1) num_threads(threads)
-    for (std::int64_t i = 0; i < std::int64_t(level.size()); ++i)
-      outcomes[std::size_t(i)] = process(level[std::size_t(i)], budget, !nodesInParallel);
+    for (std::int64_t i = 0; i < std::int64_t(level.size()); ++i) {
+      const Work& w = level[std::size_t(i)];
+      outcomes[std::size_t(i)] = process(w, budget, !nodesInParallel);
+      if (depth < levels)
+        progress.advance(std::uint64_t(double(kPerLevel) * double(w.mesh->cellCount()) / levelCells));
+    }
 
     std::vector<Work> next;
     for (std::size_t i = 0; i < level.size(); ++i) {
@@ -161,7 +173,6 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
         b.hi = p.origin + glm::dvec3(w.box.hi);
         p.nodes[std::size_t(w.node)].brick = int(p.bricks.size());
         p.stats.overBudget += o.overBudget ? 1 : 0;
-        progress.advance(b.mesh->cellCount());
         p.bricks.push_back(std::move(b));
         continue;
       }
@@ -189,6 +200,7 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
     }
     level = std::move(next);
   }
+  progress.advance(kPerLevel * std::uint64_t(levels) + 1);  // clamped: the end
   for (std::size_t b = 0; b < p.bricks.size(); ++b) {
     p.stats.cells += p.bricks[b].mesh->cellCount();
     p.stats.vertices += p.bricks[b].mesh->vertexCount();

@@ -1,8 +1,8 @@
 #pragma once
-// How long work shows its progress on stderr: "LABEL: 37% (370/1000 UNIT)", redrawn in
-// place on a terminal (at most ~10 times a second), one line per 10% otherwise. Safe to
-// advance from several threads. Used by the reference renderer (tiles) and the brick
-// partition (cells).
+// How long work shows its progress on stderr: "LABEL: 37% (370/1000 UNIT)" (without the
+// counts when UNIT is empty), redrawn in place on a terminal (at most ~10 times a second),
+// one line per 10% otherwise. Safe to advance from several threads. Used by the reference
+// renderer (tiles) and the brick partition.
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -28,16 +28,16 @@ public:
     const std::uint64_t done = std::min(done_ += n, total_);
     const int percent = int(done * 100 / total_);
     std::lock_guard lock(mutex_);
+    std::string counts;
+    if (!unit_.empty())
+      counts = " (" + std::to_string(done) + "/" + std::to_string(total_) + " " + unit_ + ")";
     if (tty_) {
       if (percent == lastPercent_ || (secondsSince(last_) < 0.1 && done != total_)) return;
-      std::fprintf(stderr, "\r%s: %3d%% (%llu/%llu %s)%s", label_.c_str(), percent,
-                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-                   unit_.c_str(), done == total_ ? "\n" : "");
+      std::fprintf(stderr, "\r%s: %3d%%%s%s", label_.c_str(), percent, counts.c_str(),
+                   done == total_ ? "\n" : "");
     } else {
       if (percent / 10 == lastPercent_ / 10) return;
-      std::fprintf(stderr, "%s: %d%% (%llu/%llu %s)\n", label_.c_str(), percent,
-                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-                   unit_.c_str());
+      std::fprintf(stderr, "%s: %d%%%s\n", label_.c_str(), percent, counts.c_str());
     }
     lastPercent_ = percent;
     last_ = Clock::now();
