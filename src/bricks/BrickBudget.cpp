@@ -59,16 +59,4 @@ Budget makeBudget(const BudgetOptions& options) {
   return b;
 }
 
-double gpuBytesPerTet(const TetMesh& mesh) {
-  if (mesh.cellCount() == 0) return 0;
-  return GpuFootprint::bytes(mesh.cellCount(), mesh.vertexCount()) / double(mesh.cellCount());
-}
-
-double hostBytesPerTet(const TetMesh& mesh) {
-  if (mesh.cellCount() == 0) return 0;
-  const double perVertex = double(sizeof(glm::vec3) + sizeof(float) * mesh.arrays.size());
-  return (double(sizeof(Tet)) * double(mesh.cellCount()) + perVertex * double(mesh.vertexCount())) /
-         double(mesh.cellCount());
-}
-
 }  // namespace ptvr::bricks

@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 
-#include "core/TetMesh.h"
 
 namespace ptvr::bricks {
 
@@ -51,10 +50,5 @@ std::size_t parseByteSize(const std::string& option, const std::string& text);
 // The budget the options ask for; throws Error naming the option when both are given,
 // when --brick-cells is 0, or when --gpu-memory holds less than one cell.
 Budget makeBudget(const BudgetOptions& options);
-
-// The bytes per tetrahedron `mesh` costs on the GPU (GpuFootprint) and on the host
-// (positions, cells and every point array, as TetMesh stores them).
-double gpuBytesPerTet(const TetMesh& mesh);
-double hostBytesPerTet(const TetMesh& mesh);
 
 }  // namespace ptvr::bricks

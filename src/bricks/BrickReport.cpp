@@ -55,7 +55,7 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
   double hostBytes = 0, gpuBytes = 0, largestGpu = 0;
   for (const Brick& b : partition.bricks) {
     counts.push_back(b.mesh->cellCount());
-    hostBytes += hostBytesPerTet(*b.mesh) * double(b.mesh->cellCount());
+    hostBytes += double(b.mesh->hostBytes());
     const double gpu = GpuFootprint::bytes(b.mesh->cellCount(), b.mesh->vertexCount());
     gpuBytes += gpu;
     largestGpu = std::max(largestGpu, gpu);
@@ -76,7 +76,7 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
                            withCommas(sorted[sorted.size() / 2]) + ", max " + withCommas(sorted.back()));
   }
   const double cells = double(std::max<std::size_t>(s.cells, 1));
-  row("host bytes per tet", num(hostBytes / cells, "%.1f") + " in bricks");
+  row("host bytes per tet", num(hostBytes / cells, "%.1f") + " in bricks (TetMesh::hostBytes: what each holds now)");
   row("GPU bytes per tet", num(gpuBytes / cells, "%.1f") + " (largest brick " + mib(largestGpu) +
                                " resident, all bricks " + mib(gpuBytes) + ")");
   row("partition time", num(s.seconds, "%.3f") + " s");
