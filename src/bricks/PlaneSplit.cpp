@@ -81,9 +81,10 @@ std::vector<T> concat(std::vector<std::vector<T>>& parts) {
   return out;
 }
 
-}  // namespace
-
-SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool parallel) {
+// Signed distances of the vertices to the plane, those snapped (PlaneSplit.h) set to 0;
+// `snapped` counts them.
+std::vector<double> planeDistances(const TetMesh& mesh, const AxisPlane& plane, bool parallel,
+                                   std::size_t& snapped) {
   const auto nv = std::int64_t(mesh.vertexCount());
   const auto nc = std::int64_t(mesh.cellCount());
   const int axis = plane.axis;
@@ -106,9 +107,19 @@ SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool paral
         }
       }
   }
-  std::size_t snapped = 0;
   for (std::size_t v = 0; v < std::size_t(nv); ++v)
     if (snap[v]) d[v] = 0, ++snapped;
+  return d;
+}
+
+}  // namespace
+
+SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool parallel) {
+  const auto nv = std::int64_t(mesh.vertexCount());
+  const auto nc = std::int64_t(mesh.cellCount());
+  const int axis = plane.axis;
+  std::size_t snapped = 0;
+  const std::vector<double> d = planeDistances(mesh, plane, parallel, snapped);
   auto distances = [&](const Tet& t) {
     return std::array<double, 4>{d[t[0]], d[t[1]], d[t[2]], d[t[3]]};
   };
