@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/TetMesh.h"
@@ -55,6 +57,36 @@ inline TetMesh kuhnGrid(int nx, int ny, int nz, double spacing = 1.0,
   m.arrays.push_back({"x", std::vector<float>(world.size(), 0.f)});
   for (std::size_t v = 0; v < world.size(); ++v) m.arrays[0].values[v] = float(world[v].x);
   m.sourcePath = "<kuhnGrid>";
+  return m;
+}
+
+// The grid `ptvr_make_grid N` writes: kuhnGrid(n, n, n) with the scalar 'field' = a
+// radial falloff from the centre plus two waves, in [0,1]-ish.
+inline TetMesh benchGrid(int n) {
+  TetMesh mesh = kuhnGrid(n, n, n);
+  const double c = 0.5 * double(n);
+  auto& field = mesh.arrays[0];
+  field.name = "field";
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+    const glm::dvec3 p = mesh.worldPosition(std::uint32_t(v));
+    const double r = glm::length(p - glm::dvec3(c)) / c;  // 0 at the centre, ~1.7 at corners
+    const double wave = std::sin(6.0 * p.x / c) * std::cos(5.0 * p.y / c) * std::sin(4.0 * p.z / c);
+    field.values[v] = float(std::exp(-2.0 * r * r) + 0.25 * wave);
+  }
+  return mesh;
+}
+
+// benchGrid(n) turned by 20° about z, then 35° about x: no plane of vertices is
+// axis-aligned, so axis-aligned cuts (bricks) clip cells everywhere.
+inline TetMesh turnedBenchGrid(int n) {
+  TetMesh m = benchGrid(n);
+  const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), 0.61, glm::dvec3(1, 0, 0)), 0.35,
+                                   glm::dvec3(0, 0, 1));
+  std::vector<glm::dvec3> world(m.vertexCount());
+  for (std::size_t v = 0; v < world.size(); ++v)
+    world[v] = glm::dvec3(r * glm::dvec4(m.worldPosition(std::uint32_t(v)), 1.0));
+  m.setWorldPositions(world);
+  m.invalidate();
   return m;
 }
 
