@@ -11,6 +11,7 @@
 #define PTVR_BINDING_SSBO_SCRATCH 5     // sorter ping-pong / temporary storage
 #define PTVR_BINDING_SSBO_COUNTERS 6    // per-frame counters (classes, triangles)
 #define PTVR_BINDING_SSBO_GRADIENTS 7   // scalar gradient per vertex, vec4 (iso-surface normals)
+#define PTVR_BINDING_SSBO_CELL_RECORDS 8  // projected cells in drawing order (hapt_records.glsl)
 
 // Uniform buffers (layout(std140, binding = ...) uniform)
 #define PTVR_BINDING_UBO_FRAME 0        // camera matrices, viewport, per-frame constants

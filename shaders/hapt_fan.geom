@@ -44,7 +44,7 @@ void emitVertex(vec3 eye, vec3 segment) {
 void main() {
   vec3 eye[4];
   float s[4];
-  fetchCell(eye, s);
+  fetchCell(vTet[0], eye, s);
   for (int f = 0; f < 4; ++f) cellPlane[f] = vec4(0.0);
   cellScalar = vec4(0.0);
   bool crossesNear = false;

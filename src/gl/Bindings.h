@@ -14,6 +14,7 @@ namespace ptvr::binding {
   X(SSBO_SCRATCH, ssboScratch, 5)         \
   X(SSBO_COUNTERS, ssboCounters, 6)       \
   X(SSBO_GRADIENTS, ssboGradients, 7)     \
+  X(SSBO_CELL_RECORDS, ssboCellRecords, 8) \
   X(UBO_FRAME, uboFrame, 0)               \
   X(UBO_PARAMS, uboParams, 1)             \
   X(UBO_ISO, uboIso, 2)                   \

@@ -9,9 +9,10 @@ target_link_libraries(ptvr_hapt_math INTERFACE glm::glm)
 
 # The GL renderer: the stages (stages/) and one draw call per frame (shaders/hapt.vert,
 # hapt_exact.geom or hapt_fan.geom, hapt.frag).
-add_library(ptvr_hapt STATIC HaptRenderer.cpp HaptVariant.cpp HaptDraw.cpp)
+add_library(ptvr_hapt STATIC HaptRenderer.cpp HaptVariant.cpp HaptDraw.cpp CellProjection.cpp
+  CpuProjection.cpp)
 target_include_directories(ptvr_hapt PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_stages ptvr_hapt_math PRIVATE ptvr_gl
+target_link_libraries(ptvr_hapt PUBLIC ptvr_render ptvr_stages ptvr_hapt_math PRIVATE ptvr_gl OpenMP::OpenMP_CXX
   ptvr_sort ptvr_warnings)
 
 # The parameters "hapt" takes (interp, integrate, cull): the declaration and its parse

@@ -9,6 +9,13 @@
 
 namespace ptvr {
 
+glm::vec2 pixelRayScale(const Scene& scene, const glm::dmat4& projection) {
+  // The pixel's ray in eye space, xy = gl_FragCoord.xy·scale + offset (hapt.frag): at
+  // depth 1 under perspective, on the camera plane when parallel; both are ndc / diag(P).
+  return glm::vec2(2.0 / (double(scene.width) * projection[0][0]),
+                   2.0 / (double(scene.height) * projection[1][1]));
+}
+
 void setCameraUniforms(const Program& program, const Scene& scene, const glm::dmat4& modelView,
                        const glm::dmat4& projectionD) {
   const Camera& camera = scene.camera;
@@ -16,10 +23,7 @@ void setCameraUniforms(const Program& program, const Scene& scene, const glm::dm
   // small mesh-local offsets straight to eye space.
   const glm::mat4 mv(modelView);
   const glm::mat4 projection(projectionD);
-  // The pixel's ray in eye space, xy = gl_FragCoord.xy·scale + offset (hapt.frag): at
-  // depth 1 under perspective, on the camera plane when parallel; both are ndc / diag(P).
-  const glm::vec2 rayScale(2.0 / (double(scene.width) * projectionD[0][0]),
-                           2.0 / (double(scene.height) * projectionD[1][1]));
+  const glm::vec2 rayScale = pixelRayScale(scene, projectionD);
   const glm::vec2 rayOffset(-1.0 / projectionD[0][0], -1.0 / projectionD[1][1]);
   glProgramUniformMatrix4fv(program.id(), program.uniform("uModelView"), 1, GL_FALSE,
                             glm::value_ptr(mv));
@@ -55,18 +59,21 @@ void TexelViews::bind(const MeshUpload& mesh) {
   glBindTextureUnit(binding::texTets, cells_.id());
 }
 
-void drawCells(const GLVertexArray& vao, std::size_t count) {
+OverBlending::OverBlending() {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied back-to-front `over`
+}
+
+OverBlending::~OverBlending() { glDisable(GL_BLEND); }
+
+void drawCells(const GLVertexArray& vao, std::size_t count) {
+  OverBlending blending;
   glBindVertexArray(vao.id());
-  {
-    DebugGroup drawGroup("hapt: project + integrate");
-    if (count > 0) glDrawArrays(GL_POINTS, 0, GLsizei(count));
-  }
-  glDisable(GL_BLEND);
+  DebugGroup drawGroup("hapt: project + integrate");
+  if (count > 0) glDrawArrays(GL_POINTS, 0, GLsizei(count));
 }
 
 }  // namespace ptvr

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 
 #include "gl/Handles.h"
 #include "gl/Program.h"
@@ -12,6 +13,9 @@
 #include "stages/MeshUpload.h"
 
 namespace ptvr {
+
+// The eye-space ray xy per pixel (uRayScale): hapt.frag's ray, and the silhouettes' growth.
+glm::vec2 pixelRayScale(const Scene& scene, const glm::dmat4& projection);
 
 // uModelView (camera-relative: mesh-local offsets straight to eye space), uProjection,
 // uNear, uFar and the pixel's eye-space ray (uRayScale, uRayOffset).
@@ -29,6 +33,14 @@ public:
 
 private:
   GLTexture positions_, scalars_, cells_;
+};
+
+// Back-to-front premultiplied `over` blending (no depth test, no culling) while it lives.
+struct OverBlending {
+  OverBlending();
+  ~OverBlending();
+  OverBlending(const OverBlending&) = delete;
+  OverBlending& operator=(const OverBlending&) = delete;
 };
 
 // The draw call: `count` points from the bound order, blended back to front.

@@ -4,6 +4,8 @@
 #include <span>
 #include <string_view>
 
+#include "core/Error.h"
+
 namespace ptvr {
 
 namespace {
@@ -34,6 +36,11 @@ std::string_view nameOf(const Choice<T> (&table)[N], T value) {
   return "?";
 }
 
+constexpr Choice<HaptProjection> kProjection[] = {
+    {"gs", HaptProjection::Gs},
+    {"compute", HaptProjection::Compute},
+    {"cpu", HaptProjection::Cpu},
+};
 constexpr Choice<bool> kCull[] = {
     {"on", true},
     {"off", false},
@@ -80,6 +87,11 @@ const std::vector<Param>& params() {
              "opacity under the transfer function (and holds no iso-value) and blocks of "
              "cells outside the view frustum; off draws all",
              kCull, &HaptConfig::cull),
+      choice("projection",
+             "where cells are projected: gs (a geometry shader per cell), compute (a compute "
+             "pass writes the projected cells in drawing order, drawn as plain triangles) or "
+             "cpu (the same on the CPU threads); compute and cpu take --interp exact only",
+             kProjection, &HaptConfig::projection),
   };
   return all;
 }
@@ -97,6 +109,7 @@ const RendererParams& haptParams() {
 
 std::string_view valueName(HaptInterpolation interpolation) { return nameOf(kInterp, interpolation); }
 std::string_view valueName(HaptIntegration integration) { return nameOf(kIntegrate, integration); }
+std::string_view valueName(HaptProjection projection) { return nameOf(kProjection, projection); }
 
 HaptConfig haptConfig(const RendererOptions& options) {
   // Also checked by RendererRegistry::create(); here too, for callers that make the
@@ -108,6 +121,10 @@ HaptConfig haptConfig(const RendererOptions& options) {
   for (const auto& p : params())
     if (const auto it = options.params.find(p.declared.key); it != options.params.end())
       p.apply(config, it->second);
+  if (config.projection != HaptProjection::Gs && config.interpolation != HaptInterpolation::Exact)
+    throw Error("--projection " + std::string(valueName(config.projection)) +
+                " projects the exact path only: it takes --interp exact, not --interp " +
+                std::string(valueName(config.interpolation)) + " (renderer 'hapt')");
   return config;
 }
 

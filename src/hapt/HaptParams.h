@@ -1,6 +1,6 @@
 #pragma once
 // The parameters `--renderer hapt` takes (RendererOptions::params: interp, integrate,
-// cull), declared once beside their parse into HaptConfig. The declaration is built from
+// cull, projection), declared once beside their parse into HaptConfig. The declaration is built from
 // the same table the parser reads, and each default is HaptConfig's own, so a new value
 // is one line of that table (and a word in the description).
 #include <memory>
@@ -22,6 +22,7 @@ HaptConfig haptConfig(const RendererOptions& options);
 // shader variant's name (hapt/HaptVariant.h) spells the modes with them.
 std::string_view valueName(HaptInterpolation interpolation);
 std::string_view valueName(HaptIntegration integration);
+std::string_view valueName(HaptProjection projection);
 
 // The registry's factory for "hapt".
 std::unique_ptr<Renderer> makeHaptRenderer(const RendererOptions& options);

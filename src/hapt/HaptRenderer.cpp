@@ -17,6 +17,7 @@
 #include "gl/Debug.h"
 #include "gl/FloatFramebuffer.h"
 #include "gl/Handles.h"
+#include "hapt/CellProjection.h"
 #include "hapt/HaptDraw.h"
 #include "hapt/HaptVariant.h"
 #include "render/Counters.h"
@@ -67,7 +68,10 @@ struct HaptRenderer::Gpu {
   // Uploads the mesh, the transfer function, the iso-surfaces and (lit) the gradients;
   // returns the transfer function's node count.
   int upload(const Scene& scene, std::span<const IsoSurface> iso, bool normals, FrameStats& stats);
-  void draw(const HaptConfig& config, const Frame& frame, FrameStats& stats);
+  // Returns the seconds spent projecting cells apart from the draw ("--projection
+  // compute|cpu"; 0 for gs, whose geometry stage projects within the draw).
+  double draw(const HaptConfig& config, const Frame& frame, FrameStats& stats);
+  double drawProjected(const HaptConfig& config, const Frame& frame, const Program& cells);
   // GPU memory this renderer holds: the stages' buffers and tables and the float
   // framebuffer (not the sorter's buffers).
   std::size_t bytes() const;
@@ -80,6 +84,7 @@ struct HaptRenderer::Gpu {
   SceneUniforms sceneUniforms{kOwner};
   VisibleSet visibleSet;
   IntegrationTables tables{kOwner};
+  CellProjection cellProjection{kOwner};
   ProgramCache programs;
   GLVertexArray vao;
   TexelViews texels;  // HaptConfig::textureBuffers only
@@ -114,7 +119,7 @@ int HaptRenderer::Gpu::upload(const Scene& scene, std::span<const IsoSurface> is
   return nodeCount;
 }
 
-void HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, FrameStats& stats) {
+double HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, FrameStats& stats) {
   const Scene& scene = frame.scene;
   const TetMesh& mesh = *scene.mesh;
   if (!framebuffer || framebuffer->width() != scene.width || framebuffer->height() != scene.height)
@@ -159,12 +164,53 @@ void HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Frame
     glBindTextureUnit(binding::texPreint, table.texture.id());
   }
 
-  drawCells(vao, frame.count);
+  if (config.projection == HaptProjection::Gs) {
+    drawCells(vao, frame.count);
+    return 0.0;
+  }
+  return drawProjected(config, frame, program);
+}
+
+double HaptRenderer::Gpu::drawProjected(const HaptConfig& config, const Frame& frame,
+                                        const Program& cells) {
+  const Scene& scene = frame.scene;
+  const TetMesh& mesh = *scene.mesh;
+  CellProjection::Pass pass;
+  pass.path = config.projection;
+  pass.cells = &cells;
+  pass.order = frame.order;
+  pass.count = frame.count;
+  pass.chunkCells = config.projectionChunkCells;
+  pass.iso = frame.variant.isoCount > 0;
+  pass.normals = frame.normals;
+  if (config.projection == HaptProjection::Compute) {
+    const std::string variant = variantKey(frame.variant, config);
+    const Program& project = programs.get(
+        "project " + variant, [&] { return haptProjectProgramDesc(frame.variant, config); });
+    setCameraUniforms(project, scene, frame.modelView, frame.projection);
+    pass.project = &project;
+  } else {
+    pass.mesh = {.positions = mesh.positions,
+                 .cells = mesh.tets,
+                 .scalars = mesh.arrays[scene.array].values,
+                 .gradients = frame.normals ? std::span<const glm::vec3>(mesh.vertexGradients(scene.array))
+                                            : std::span<const glm::vec3>()};
+    pass.view = {.modelView = glm::mat4(frame.modelView),
+                 .perspective = !scene.camera.parallel,
+                 .nearClip = float(scene.camera.nearClip),
+                 .farClip = float(scene.camera.farClip),
+                 .rayScale = pixelRayScale(scene, frame.projection),
+                 .iso = pass.iso,
+                 .normals = pass.normals};
+  }
+  OverBlending blending;
+  return cellProjection.draw(pass, vao, limits);
 }
 
 std::size_t HaptRenderer::Gpu::bytes() const {
   const std::size_t pixels = std::size_t(framebuffer->width()) * std::size_t(framebuffer->height());
   return meshUpload.bytes() + ordering.bytes() + sceneUniforms.bytes() + tables.bytes() +
+         cellProjection.bytes() +
          pixels * (framebuffer->format() == FloatFormat::RGBA32F ? 16u : 8u);
 }
 
@@ -209,7 +255,15 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
                     SceneVariant{nodeCount, int(iso.size()), scene.volume, scene.camera.parallel,
                                  !iso.empty() && !normals},
                     normals, visible.count, order};
-  timePhase(stats, "draw", [&] { gpu.draw(config_, frame, stats); }, PhaseEnd::Finish);
+  const double projecting =
+      timePhase(stats, "draw", [&] { return gpu.draw(config_, frame, stats); }, PhaseEnd::Finish);
+  if (config_.projection != HaptProjection::Gs) {
+    // The projection ran inside the draw phase, chunk by chunk between the draws: its own
+    // phase, so that "draw" is the drawing alone and the total stays the frame's.
+    for (auto& [name, seconds] : stats.phases)
+      if (name == "draw") seconds -= projecting;
+    stats.addPhase("project", projecting);
+  }
 
   ImageRGBA image = timePhase(stats, "readback", [&] { return gpu.framebuffer->readback(); });
   stats.setCounter(counter::kTets, double(mesh.cellCount()));

@@ -46,6 +46,7 @@
 // reused), "sort skipped" (1 when the last order was reused or there was nothing to sort)
 // (OrderStage); "tets" and "gpu bytes" (the renderer). A note names the shader variant
 // ("... iso N", "... no-volume").
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -70,6 +71,17 @@ enum class HaptIntegration {
              // function, one 3D fetch per segment (HAPT_PREINT_TABLE; integration/PreintegrationTable.h)
 };
 
+// Where the cells are projected (`--projection`). Every path classifies the same way and
+// gives the fragment stage the same data (hapt/CellProjection.h says how far the images
+// agree).
+enum class HaptProjection {
+  Gs,       // one point per cell; the geometry stage projects it and emits its triangles
+  Compute,  // a compute pass projects the cells into records in drawing order, and a
+            // plain triangle draw reads them (shaders/hapt_project.comp, hapt_cells.vert)
+  Cpu,      // the same records projected on the CPU threads (hapt/CpuProjection.h) and
+            // uploaded
+};
+
 struct HaptConfig {
   std::string backend = "egl";  // egl | osmesa
   std::string sorter = "radix";
@@ -85,6 +97,10 @@ struct HaptConfig {
   bool textureBuffers = false;
   // Empty-space and frustum culling on the CPU (params "cull" = "on" | "off").
   bool cull = true;
+  HaptProjection projection = HaptProjection::Gs;
+  // "--projection compute|cpu": at most this many cells are projected and drawn at a time
+  // (hapt/CellProjection.h); tests make it small to cross chunk boundaries.
+  std::size_t projectionChunkCells = std::size_t(1) << 18;
 };
 
 class HaptRenderer : public Renderer {

@@ -23,8 +23,12 @@ struct SceneVariant {
 // "4 exact ppi iso 2 perspective": the variant's name.
 std::string variantKey(const SceneVariant& variant, const HaptConfig& config);
 
-// hapt.vert, hapt_exact.geom (HaptInterpolation::Exact) or hapt_fan.geom, hapt.frag, and
-// the variant's #defines; labelled "hapt [<variantKey>]".
+// hapt.vert, hapt_exact.geom (HaptInterpolation::Exact) or hapt_fan.geom, hapt.frag
+// ("--projection gs"; otherwise hapt_cells.vert and hapt.frag), and the variant's #defines; labelled "hapt [<variantKey>]".
 ProgramDesc haptProgramDesc(const SceneVariant& variant, const HaptConfig& config);
+
+// "--projection compute": hapt_project.comp with the same #defines, labelled
+// "hapt projection [<variantKey>]".
+ProgramDesc haptProjectProgramDesc(const SceneVariant& variant, const HaptConfig& config);
 
 }  // namespace ptvr

@@ -21,3 +21,8 @@ ptvr_add_test(hapt_iso_gl_test LABELS gl
 
 # The parameters of "hapt" (declaration, defaults, parse into HaptConfig): no context.
 ptvr_add_test(hapt_params_test LABELS cpu SOURCES HaptParamsTest.cpp LIBS ptvr_hapt)
+
+# "--projection compute|cpu" against the geometry stage's images (bit-identical / bounded).
+ptvr_add_test(hapt_projection_gl_test LABELS gl
+  SOURCES CellProjectionGLTest.cpp
+  LIBS ptvr_hapt ptvr_gl ptvr_sort ptvr_core)

@@ -2,12 +2,14 @@
 // every interpolation × integration mode, median of `frames` frames (after one warm-up,
 // which also prepares the sorter).
 //   ptvr_hapt_bench [n=55] [frames=3] [backend=egl] [sorter=radix] [modes=all|exact-ppi,...]
-//                   [size=512] [fetch=ssbo|texbuffer|both]
+//                   [size=512] [fetch=ssbo|texbuffer|both] [projection=gs|compute|cpu|all]
 // Modes: {exact,hapt}-{ppi,table,linear}, and {exact,hapt}-const (the fragment stage
 // writes a constant: what projection, rasterisation and blending cost); `all` runs the
 // six integrating modes. Several modes, comma-separated, run side by side in one process.
 // fetch: the geometry stage reads the mesh from shader storage buffers (the renderer's
 // path) or texture buffers (HaptConfig::textureBuffers); `both` runs each mode twice.
+// projection: where cells are projected (HaptConfig::projection, comma-separated or
+// `all`; compute and cpu take the exact modes only, the hapt modes are skipped for them).
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   const std::string only = argc > 5 ? argv[5] : "all";
   const int size = argc > 6 ? std::atoi(argv[6]) : 512;
   const std::string fetch = argc > 7 ? argv[7] : "ssbo";
+  const std::string projections = argc > 8 ? argv[8] : "gs";
   std::vector<bool> fetchModes;
   if (fetch == "ssbo" || fetch == "both") fetchModes.push_back(false);
   if (fetch == "texbuffer" || fetch == "both") fetchModes.push_back(true);
@@ -77,10 +80,16 @@ int main(int argc, char** argv) {
       const std::string mode = std::string(valueName(interp)) + "-" +
                                (constant ? std::string("const") : std::string(valueName(integ)));
       if (!selected(mode, constant)) continue;
-      for (const bool textureBuffers : fetchModes) {
+      for (const bool textureBuffers : fetchModes)
+      for (const auto projection : {HaptProjection::Gs, HaptProjection::Compute, HaptProjection::Cpu}) {
+      const std::string projectionName(valueName(projection));
+      if (projections != "all" &&
+          ("," + projections + ",").find("," + projectionName + ",") == std::string::npos)
+        continue;
+      if (projection != HaptProjection::Gs && interp != HaptInterpolation::Exact) continue;
       HaptRenderer r({.backend = backend, .sorter = sorter, .interpolation = interp,
                       .integration = integ, .constantFragment = constant,
-                      .textureBuffers = textureBuffers});
+                      .textureBuffers = textureBuffers, .projection = projection});
       FrameStats warm;
       r.render(scene, warm);
       std::map<std::string, std::vector<double>> phases;
@@ -100,9 +109,9 @@ int main(int argc, char** argv) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
       };
-      std::printf("  interp %-5s integrate %-6s fetch %-9s total %.3f s (cpu %.3f s) |",
+      std::printf("  interp %-5s integrate %-6s fetch %-9s projection %-7s total %.3f s (cpu %.3f s) |",
                   valueName(interp).data(),
-                  mode.c_str() + mode.find('-') + 1, textureBuffers ? "texbuffer" : "ssbo",
+                  mode.c_str() + mode.find('-') + 1, textureBuffers ? "texbuffer" : "ssbo", projectionName.c_str(),
                   median(totals), median(cpu));
       for (const auto& [name, v] : phases) std::printf(" %s %.3f", name.c_str(), median(v));
       std::printf("\n");

@@ -22,13 +22,14 @@ HaptConfig parsed(const std::string& key, const std::string& value) {
 // The fields the parameters set, as text, to tell configurations apart.
 std::string fields(const HaptConfig& c) {
   return std::to_string(int(c.interpolation)) + "/" + std::to_string(int(c.integration)) + "/" +
-         std::to_string(int(c.cull));
+         std::to_string(int(c.cull)) + "/" + std::to_string(int(c.projection));
 }
 
 }  // namespace
 
 TEST(HaptParamsTest, DeclaresInterpIntegrateCull) {
-  EXPECT_EQ(paramKeys(haptParams()), (std::vector<std::string>{"interp", "integrate", "cull"}));
+  EXPECT_EQ(paramKeys(haptParams()),
+            (std::vector<std::string>{"interp", "integrate", "cull", "projection"}));
   EXPECT_EQ(findParam(haptParams(), "interp")->values, (std::vector<std::string>{"exact", "hapt"}));
   EXPECT_EQ(findParam(haptParams(), "integrate")->values,
             (std::vector<std::string>{"ppi", "table", "preint", "linear"}));
@@ -55,6 +56,9 @@ TEST(HaptParamsTest, EveryValueSetsItsOwnConfiguration) {
   EXPECT_EQ(parsed("integrate", "linear").integration, HaptIntegration::Linear);
   EXPECT_TRUE(parsed("cull", "on").cull);
   EXPECT_FALSE(parsed("cull", "off").cull);
+  EXPECT_EQ(parsed("projection", "gs").projection, HaptProjection::Gs);
+  EXPECT_EQ(parsed("projection", "compute").projection, HaptProjection::Compute);
+  EXPECT_EQ(parsed("projection", "cpu").projection, HaptProjection::Cpu);
   // Whatever values are declared later: each one maps to a configuration of its own.
   for (const auto& p : haptParams()) {
     std::set<std::string> seen;
@@ -92,6 +96,6 @@ TEST(HaptParamsTest, UnknownKeyOrValueListsTheValidOnes) {
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "--shading: renderer 'hapt' has no parameter 'shading'; valid: interp, "
-                           "integrate, cull");
+                           "integrate, cull, projection");
   }
 }

@@ -1,0 +1,41 @@
+#version 450 core
+// "--projection compute|cpu": draws the cell records (hapt_records.glsl) as plain
+// triangles, two per cell, six vertices: vertex 6c + j is corner kCorner[j] of record c,
+// the strip v0 v1 v2 v3 as the triangles (v0, v1, v2) and (v2, v1, v3), the order and
+// winding of the geometry stage's strip. Each vertex carries the cell's flat data, so
+// hapt.frag sees what hapt_exact.geom gives it.
+#include "bindings.glsl"
+#include "hapt_iso.glsl"
+#include "hapt_view.glsl"
+#include "hapt_records.glsl"
+
+layout(std430, binding = PTVR_BINDING_SSBO_CELL_RECORDS) readonly buffer Records { vec4 records[]; };
+
+flat out vec4 gPlane[4];
+flat out vec4 gScalar;
+#if HAPT_ISO_NORMALS
+flat out vec3 gGradient[4];
+#endif
+#if HAPT_ISO_COUNT > 0
+flat out vec4 gFaceValue;
+flat out uint gConstantFaces;
+#endif
+
+const int kCorner[6] = int[6](0, 1, 2, 2, 1, 3);
+
+void main() {
+  uint r = uint(gl_VertexID / 6) * uint(HAPT_RECORD_STRIDE);
+  int corner = kCorner[gl_VertexID % 6];
+  vec4 pair = records[r + uint(corner >> 1)];
+  vec2 q = (corner & 1) == 0 ? pair.xy : pair.zw;
+  gl_Position = haptOnRay(vec3(q, -1.0));
+  for (int f = 0; f < 4; ++f) gPlane[f] = records[r + 2u + uint(f)];
+  gScalar = records[r + 6u];
+#if HAPT_ISO_COUNT > 0
+  gFaceValue = records[r + 7u];
+  gConstantFaces = floatBitsToUint(records[r + 8u].x);
+#endif
+#if HAPT_ISO_NORMALS
+  for (int f = 0; f < 4; ++f) gGradient[f] = records[r + 9u + uint(f)].xyz;
+#endif
+}
