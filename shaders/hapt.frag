@@ -32,8 +32,19 @@ layout(location = 0) out vec4 fragColor;
 // The ray through the pixel centre clipped against the tet's four planes (eye space).
 // Used by "--interp exact" for every cell and by "--interp hapt" for cells crossing the
 // near plane (gExact).
+#ifdef HAPT_RECORD_FETCH
+// "--projection compute|cpu": the cell's flat data is read from its record
+// (hapt_records.glsl, haptLoadCell) instead of arriving as varyings: the rasteriser sets
+// up one flat index per triangle instead of 20 to 45 floats.
+#include "hapt_records.glsl"
+layout(std430, binding = PTVR_BINDING_SSBO_CELL_RECORDS) readonly buffer Records { vec4 records[]; };
+flat in uint gRecord;  // the record's first vec4
+vec4 gPlane[4];
+vec4 gScalar;
+#else
 flat in vec4 gPlane[4];
 flat in vec4 gScalar;
+#endif
 // Eye-space xy of the pixel's ray: at depth 1 (perspective: the ray from the eye through
 // it) or on the camera plane (orthographic: the ray along −z from it); affine in
 // gl_FragCoord, so no matrix inverse per fragment.
@@ -53,12 +64,37 @@ uniform float uFar;
 uniform vec4 uIsoMaterial;  // ambient, diffuse, specular, shininess
 uniform vec4 uIsoLight;     // eye-space position, w = 1; w = 0: headlight
 #endif
+#ifdef HAPT_RECORD_FETCH
+#if HAPT_ISO_NORMALS
+vec3 gGradient[4];
+#endif
+#if HAPT_ISO_COUNT > 0
+vec4 gFaceValue;
+uint gConstantFaces;
+#endif
+// The cell's flat data from its record (hapt_records.glsl's layout).
+void haptLoadCell() {
+  for (int f = 0; f < 4; ++f) gPlane[f] = records[gRecord + 2u + uint(f)];
+  gScalar = records[gRecord + 6u];
+#if HAPT_ISO_COUNT > 0
+  gFaceValue = records[gRecord + 7u];
+  gConstantFaces = floatBitsToUint(records[gRecord + 8u].x);
+#endif
+#if HAPT_ISO_NORMALS
+  for (int f = 0; f < 4; ++f) gGradient[f] = records[gRecord + 9u + uint(f)].xyz;
+#endif
+}
+#else
 #if HAPT_ISO_NORMALS
 flat in vec3 gGradient[4];
 #endif
 #if HAPT_ISO_COUNT > 0
 flat in vec4 gFaceValue;
 flat in uint gConstantFaces;
+#endif
+void haptLoadCell() {}
+#endif
+#if HAPT_ISO_COUNT > 0
 vec3 exactFront, exactBack;  // the exact segment's ends (eye space)
 
 // The scalar at p, an end of the exact segment on face f (−1: on no face): the face's
@@ -180,6 +216,7 @@ void main() {
   fragColor = vec4(1e-7);
   return;
 #endif
+  haptLoadCell();
   vec3 segment = haptSegment();
   float sf = segment.x, sb = segment.y, len = segment.z;
   if (!(len > 0.0)) discard;

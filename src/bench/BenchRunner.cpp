@@ -102,9 +102,11 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
     r.timedFrames = int(totals.size());
     r.total = summarize(totals);
     for (const auto& name : phaseOrder) r.phases.push_back({name, summarize(phaseTimes[name])});
-    r.error = compareImages(last, reference);
     r.imageHash = imageHash(last);
-    r.hasError = true;
+    if (!config.timingOnly) {
+      r.error = compareImages(last, reference);
+      r.hasError = true;
+    }
     if (!imageDir.empty()) writeImage(last, (fs::path(imageDir) / (fileName(mode.name) + ".png")).string());
   } catch (const std::exception& e) {
     r.status = e.what();
@@ -419,13 +421,15 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
     inputs.timeStep = bs.view.mesh.timeStep;
     inputs.array = sr.array;
     ImageRGBA reference;
-    ModeResult refRow = obtainReference(cache, inputs, scene, config, tag, sr, reference, progress);
+    std::optional<ModeResult> refRow;
+    if (!config.timingOnly)
+      refRow = obtainReference(cache, inputs, scene, config, tag, sr, reference, progress);
 
     std::string imageDir;
     if (config.saveImages) {
       imageDir = (fs::path(config.outDir) / "images" / fileName(bs.name)).string();
       fs::create_directories(imageDir);
-      writeImage(reference, (fs::path(imageDir) / "reference.png").string());
+      if (refRow) writeImage(reference, (fs::path(imageDir) / "reference.png").string());
     }
 
     char orbitText[64] = "";
@@ -434,9 +438,11 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
     printSceneLine(table, sr, std::to_string(config.frames) + " frames per mode (first = warm-up)" +
                                   orbitText);
     printHeader(table);
-    printRow(table, refRow);
+    if (refRow) {
+      printRow(table, *refRow);
+      sr.modes.push_back(std::move(*refRow));
+    }
     table << std::flush;
-    sr.modes.push_back(std::move(refRow));
 
     std::map<std::string, double> violationsBySorter;
     std::map<std::string, std::string> modeByImage;
@@ -447,7 +453,7 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
                << mode.name << "\n" << std::flush;
       ModeResult r = runMode(mode, scene, reference, config, imageDir, bs.orbit);
       if (mode.renderer == "reference") r.isReference = false;  // the check row
-      if (!r.sorter.empty() && r.status == "ok") {
+      if (!r.sorter.empty() && r.status == "ok" && !config.timingOnly) {
         auto it = violationsBySorter.find(r.sorter);
         if (it == violationsBySorter.end()) {
           double v = -1;

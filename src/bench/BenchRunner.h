@@ -21,6 +21,9 @@ struct BenchConfig {
   std::string outDir = "bench-out";  // cache/ and images/ go below it
   RendererOptions referenceOptions;  // threads for the reference
   bool saveImages = false;           // DIR/images/<scene>/<mode>.png of the last frame
+  // Times only (`--timing-only`, tools/gpu-bench.sh): no reference is rendered or read,
+  // so no error and no violation count; for meshes whose CPU reference would take hours.
+  bool timingOnly = false;
 };
 
 struct PhaseSummary {
@@ -82,7 +85,7 @@ struct SceneResult {
   std::string referenceHash, referencePath;
   double referenceSeconds = 0;
   bool referenceCached = false;
-  std::vector<ModeResult> modes;  // modes[0] is the reference row
+  std::vector<ModeResult> modes;  // modes[0] is the reference row (none: --timing-only)
 };
 
 struct BenchReport {

@@ -27,7 +27,7 @@ struct BenchOptions {
   int frames = 3;
   std::string backend = "egl";
   int threads = 0;
-  bool saveImages = false, listModes = false, noPlot = false;
+  bool saveImages = false, listModes = false, noPlot = false, timingOnly = false;
 };
 
 // Single-quotes `s` for the shell.
@@ -103,6 +103,8 @@ Run addBenchCommand(CLI::App& app) {
   cmd->add_option("--backend", o->backend, "Headless GL backend: egl or osmesa")->capture_default_str();
   cmd->add_option("--threads", o->threads, "CPU threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--save-images", o->saveImages, "Write the last frame of each mode as PNG under images/");
+  cmd->add_flag("--timing-only", o->timingOnly,
+                "Times only: no reference, no error and no violation count (huge meshes; tools/gpu-bench.sh)");
   cmd->add_flag("--list-modes", o->listModes, "List the modes and scenes, then exit");
   cmd->add_flag("--no-plot", o->noPlot, "Do not run tools/plot_bench.py");
   return [cmd, o]() -> int {
@@ -134,6 +136,7 @@ Run addBenchCommand(CLI::App& app) {
     config.outDir = o->outDir;
     config.referenceOptions.threads = o->threads;
     config.saveImages = o->saveImages;
+    config.timingOnly = o->timingOnly;
     bench::BenchReport report = bench::runBench(scenes, modes, config, std::cout, std::cerr);
     report.command = commandLine(*o);
     const auto dir = std::filesystem::path(o->outDir);

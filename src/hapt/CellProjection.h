@@ -41,6 +41,7 @@ public:
     GLuint order = 0;                  // the drawing order (the mesh buffers are bound)
     std::size_t count = 0;             // cells in it
     std::size_t chunkCells = 1;        // HaptConfig::projectionChunkCells
+    bool indexed = true;               // HaptConfig::indexedCorners
     // Cpu only: the mesh as the projection reads it, and the view (the uniforms' values).
     hapt::CpuProjectionMesh mesh{};
     hapt::CpuProjectionView view{};
@@ -58,6 +59,7 @@ private:
 
   StageOwner owner_;
   GLBuffer records_[2];
+  GLBuffer indices_;  // 4c + {0, 1, 2, 2, 1, 3} for every cell c of a chunk
   std::size_t chunkCells_ = 0;  // what records_ hold, at stride_ vec4s per cell
   int stride_ = 0;
   std::vector<std::uint32_t> hostOrder_;  // Cpu: the order read back

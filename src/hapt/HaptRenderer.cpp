@@ -181,6 +181,7 @@ double HaptRenderer::Gpu::drawProjected(const HaptConfig& config, const Frame& f
   pass.order = frame.order;
   pass.count = frame.count;
   pass.chunkCells = config.projectionChunkCells;
+  pass.indexed = config.indexedCorners;
   pass.iso = frame.variant.isoCount > 0;
   pass.normals = frame.normals;
   if (config.projection == HaptProjection::Compute) {

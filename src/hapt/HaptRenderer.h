@@ -101,6 +101,11 @@ struct HaptConfig {
   // "--projection compute|cpu": at most this many cells are projected and drawn at a time
   // (hapt/CellProjection.h); tests make it small to cross chunk boundaries.
   std::size_t projectionChunkCells = std::size_t(1) << 18;
+  // "--projection compute|cpu", profiling: the fragment stage reads the cell's flat data
+  // from its record (true) or gets it as varyings; the corners are drawn indexed (4
+  // vertices per cell) or as 6 vertices.
+  bool recordFetch = true;
+  bool indexedCorners = true;
 };
 
 class HaptRenderer : public Renderer {

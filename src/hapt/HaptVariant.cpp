@@ -12,7 +12,8 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
                          : std::string()) +
          (v.volume ? "" : " no-volume") + (v.parallel ? " parallel" : " perspective") +
          (config.projection != HaptProjection::Gs
-              ? " projection " + std::string(valueName(config.projection))
+              ? " projection " + std::string(valueName(config.projection)) +
+                    (config.recordFetch ? "" : " varyings") + (config.indexedCorners ? "" : " unindexed")
               : std::string()) +
          (config.constantFragment ? " constant-fragment" : "") +
          (config.textureBuffers ? " texture-buffers" : "");
@@ -38,6 +39,10 @@ std::vector<std::string> variantDefines(const SceneVariant& variant, const HaptC
   }
   if (config.constantFragment) defines.push_back("HAPT_CONSTANT_FRAGMENT");
   if (config.textureBuffers) defines.push_back("HAPT_TEXTURE_BUFFERS");
+  if (config.projection != HaptProjection::Gs) {
+    if (config.recordFetch) defines.push_back("HAPT_RECORD_FETCH");
+    if (config.indexedCorners) defines.push_back("HAPT_INDEXED_CORNERS");
+  }
   return defines;
 }
 

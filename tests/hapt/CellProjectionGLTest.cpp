@@ -130,6 +130,29 @@ TEST_P(CellProjectionGLTest, IsoSurfacesLitAndUnlit) {
   }
 }
 
+// The record draw's profiling variants (HaptConfig::recordFetch, indexedCorners): the
+// cell's flat data read from its record or passed as varyings, the corners indexed or
+// drawn as six vertices: each must give the geometry stage's image bit for bit, with the
+// lit iso-surfaces' gradients (the longest records) too.
+TEST_P(CellProjectionGLTest, RecordDrawVariantsGiveTheSameImage) {
+  const TetMesh mesh = block(5);
+  Scene scene = test::turnedScene(mesh, 64, 30, 20);
+  scene.tf = peaks();
+  scene.isoSurfaces = {IsoSurface{0.45, {1.0, 0.5, 0.2}, 0.6}};
+  FrameStats gsStats;
+  const ImageRGBA gs = HaptRenderer({.backend = GetParam()}).render(scene, gsStats);
+  for (const bool fetch : {true, false})
+    for (const bool indexed : {true, false}) {
+      FrameStats stats;
+      const ImageRGBA img = HaptRenderer({.backend = GetParam(), .projection = HaptProjection::Compute,
+                                          .recordFetch = fetch, .indexedCorners = indexed})
+                                .render(scene, stats);
+      const Diff d = diff(img, gs);
+      EXPECT_GT(d.sum, 1.0);
+      EXPECT_EQ(d.maxAbs, 0.0) << (fetch ? "fetch" : "varyings") << (indexed ? " indexed" : " unindexed");
+    }
+}
+
 TEST(CellProjectionParams, FanInterpolationIsRefused) {
   RendererOptions options;
   options.params = {{"interp", "hapt"}, {"projection", "compute"}};

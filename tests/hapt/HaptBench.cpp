@@ -3,6 +3,7 @@
 // which also prepares the sorter).
 //   ptvr_hapt_bench [n=55] [frames=3] [backend=egl] [sorter=radix] [modes=all|exact-ppi,...]
 //                   [size=512] [fetch=ssbo|texbuffer|both] [projection=gs|compute|cpu|all]
+//                   [draw=fetch-indexed|varyings-indexed|fetch-unindexed|varyings-unindexed|all]
 // Modes: {exact,hapt}-{ppi,table,linear}, and {exact,hapt}-const (the fragment stage
 // writes a constant: what projection, rasterisation and blending cost); `all` runs the
 // six integrating modes. Several modes, comma-separated, run side by side in one process.
@@ -10,6 +11,8 @@
 // path) or texture buffers (HaptConfig::textureBuffers); `both` runs each mode twice.
 // projection: where cells are projected (HaptConfig::projection, comma-separated or
 // `all`; compute and cpu take the exact modes only, the hapt modes are skipped for them).
+// draw (compute and cpu): the fragment stage reads the cell's flat data from its record
+// or gets it as varyings; the corners are drawn indexed (4 vertices a cell) or as 6.
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -36,6 +39,35 @@ static TetMesh grid(int n) {
   return m;
 }
 
+// Renders a warm-up frame, then `frames` frames each turned by 1° (so each sorts again),
+// and prints the medians of the total, the CPU time and every phase.
+static void timeFrames(const HaptConfig& config, Scene& scene, int frames) {
+  HaptRenderer r(config);
+  FrameStats warm;
+  r.render(scene, warm);
+  std::map<std::string, std::vector<double>> phases;
+  std::vector<double> totals, cpu;
+  for (int f = 0; f < frames; ++f) {
+    scene.camera.azimuth(1);  // a new view each frame: the sort is redone
+    FrameStats s;
+    const std::clock_t c0 = std::clock();
+    r.render(scene, s);
+    // CPU time of all threads (llvmpipe's included): steadier than wall time on a
+    // shared machine, but counts spinning too.
+    cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
+    for (const auto& [name, sec] : s.phases) phases[name].push_back(sec);
+    totals.push_back(s.total());
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf(" total %.3f s (cpu %.3f s) |", median(totals), median(cpu));
+  for (const auto& [name, v] : phases) std::printf(" %s %.3f", name.c_str(), median(v));
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 int main(int argc, char** argv) {
   registerGlSorters();  // [sorter] may be bitonic
   const int n = argc > 1 ? std::atoi(argv[1]) : 55;
@@ -46,6 +78,19 @@ int main(int argc, char** argv) {
   const int size = argc > 6 ? std::atoi(argv[6]) : 512;
   const std::string fetch = argc > 7 ? argv[7] : "ssbo";
   const std::string projections = argc > 8 ? argv[8] : "gs";
+  // Projection compute|cpu, profiling of the record draw (HaptConfig::recordFetch,
+  // indexedCorners): a comma-separated list of fetch-indexed, varyings-indexed,
+  // fetch-unindexed, varyings-unindexed, or `all`.
+  const std::string recordDraw = argc > 9 ? argv[9] : "fetch-indexed";
+  std::vector<std::string> recordDraws;
+  for (const char* d : {"fetch-indexed", "varyings-indexed", "fetch-unindexed", "varyings-unindexed"})
+    if (recordDraw == "all" || ("," + recordDraw + ",").find(std::string(",") + d + ",") != std::string::npos)
+      recordDraws.push_back(d);
+  if (recordDraws.empty()) {
+    std::fprintf(stderr, "ptvr_hapt_bench: record draw '%s': valid: fetch-indexed, varyings-indexed, "
+                 "fetch-unindexed, varyings-unindexed, all\n", recordDraw.c_str());
+    return 2;
+  }
   std::vector<bool> fetchModes;
   if (fetch == "ssbo" || fetch == "both") fetchModes.push_back(false);
   if (fetch == "texbuffer" || fetch == "both") fetchModes.push_back(true);
@@ -87,34 +132,17 @@ int main(int argc, char** argv) {
           ("," + projections + ",").find("," + projectionName + ",") == std::string::npos)
         continue;
       if (projection != HaptProjection::Gs && interp != HaptInterpolation::Exact) continue;
-      HaptRenderer r({.backend = backend, .sorter = sorter, .interpolation = interp,
-                      .integration = integ, .constantFragment = constant,
-                      .textureBuffers = textureBuffers, .projection = projection});
-      FrameStats warm;
-      r.render(scene, warm);
-      std::map<std::string, std::vector<double>> phases;
-      std::vector<double> totals, cpu;
-      for (int f = 0; f < frames; ++f) {
-        scene.camera.azimuth(1);  // a new view each frame: the sort is redone
-        FrameStats s;
-        const std::clock_t c0 = std::clock();
-        r.render(scene, s);
-        // CPU time of all threads (llvmpipe's included): steadier than wall time on a
-        // shared machine, but counts spinning too.
-        cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
-        for (const auto& [name, sec] : s.phases) phases[name].push_back(sec);
-        totals.push_back(s.total());
+      for (const std::string& draw : projection == HaptProjection::Gs ? std::vector<std::string>{"-"} : recordDraws) {
+        const HaptConfig config{.backend = backend, .sorter = sorter, .interpolation = interp,
+                                .integration = integ, .constantFragment = constant,
+                                .textureBuffers = textureBuffers, .projection = projection,
+                                .recordFetch = draw.find("varyings") == std::string::npos,
+                                .indexedCorners = draw.find("unindexed") == std::string::npos};
+        std::printf("  interp %-5s integrate %-6s fetch %-9s projection %-7s draw %-18s",
+                    valueName(interp).data(), mode.c_str() + mode.find('-') + 1,
+                    textureBuffers ? "texbuffer" : "ssbo", projectionName.c_str(), draw.c_str());
+        timeFrames(config, scene, frames);
       }
-      auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-      };
-      std::printf("  interp %-5s integrate %-6s fetch %-9s projection %-7s total %.3f s (cpu %.3f s) |",
-                  valueName(interp).data(),
-                  mode.c_str() + mode.find('-') + 1, textureBuffers ? "texbuffer" : "ssbo", projectionName.c_str(),
-                  median(totals), median(cpu));
-      for (const auto& [name, v] : phases) std::printf(" %s %.3f", name.c_str(), median(v));
-      std::printf("\n");
       }
     }
 }
