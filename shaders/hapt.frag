@@ -33,9 +33,10 @@ layout(location = 0) out vec4 fragColor;
 // Used by "--interp exact" for every cell and by "--interp hapt" for cells crossing the
 // near plane (gExact).
 #ifdef HAPT_RECORD_FETCH
-// "--projection compute|cpu": the cell's flat data is read from its record
-// (hapt_records.glsl, haptLoadCell) instead of arriving as varyings: the rasteriser sets
-// up one flat index per triangle instead of 20 to 45 floats.
+// "--projection compute|cpu" with HaptConfig::recordFetch (profiling): the cell's flat
+// data is read from its record (hapt_records.glsl, haptLoadCell) instead of arriving as
+// varyings: the rasteriser sets up one flat index per triangle instead of 20 to 45
+// floats, and each fragment loads 7 to 13 vec4s (slower on llvmpipe: bench/README.md).
 #include "hapt_records.glsl"
 layout(std430, binding = PTVR_BINDING_SSBO_CELL_RECORDS) readonly buffer Records { vec4 records[]; };
 flat in uint gRecord;  // the record's first vec4

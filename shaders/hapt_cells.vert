@@ -1,9 +1,11 @@
 #version 450 core
 // "--projection compute|cpu": draws the cell records (hapt_records.glsl) as plain
-// triangles, two per cell, six vertices: vertex 6c + j is corner kCorner[j] of record c,
-// the strip v0 v1 v2 v3 as the triangles (v0, v1, v2) and (v2, v1, v3), the order and
-// winding of the geometry stage's strip. Each vertex carries the cell's flat data, so
-// hapt.frag sees what hapt_exact.geom gives it.
+// triangles, two per cell: the strip v0 v1 v2 v3 as the triangles (v0, v1, v2) and
+// (v2, v1, v3), the order and winding of the geometry stage's strip. Indexed
+// (HAPT_INDEXED_CORNERS, the default) each corner is one vertex, 4 a cell; otherwise six
+// vertices a cell. Each vertex carries the cell's flat data, so hapt.frag sees what
+// hapt_exact.geom gives it; with HAPT_RECORD_FETCH (profiling) only the record's index,
+// and hapt.frag reads the rest.
 #include "bindings.glsl"
 #include "hapt_iso.glsl"
 #include "hapt_view.glsl"

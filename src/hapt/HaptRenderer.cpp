@@ -131,6 +131,7 @@ double HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Fra
   const std::string variant = variantKey(frame.variant, config);
   const Program& program = programs.get(variant, [&] { return haptProgramDesc(frame.variant, config); });
   stats.notes.push_back("shader variant: hapt [" + variant + "]");
+  stats.notes.push_back("gl device: " + context->description());  // tools/gpu-bench.sh reads it
   visibleSet.addNotes(stats);
   program.use();
   setCameraUniforms(program, scene, frame.modelView, frame.projection);

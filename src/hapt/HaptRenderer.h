@@ -45,7 +45,8 @@
 // prepare(), else 0), "order bytes uploaded" (0 when the order stays on the GPU or was
 // reused), "sort skipped" (1 when the last order was reused or there was nothing to sort)
 // (OrderStage); "tets" and "gpu bytes" (the renderer). A note names the shader variant
-// ("... iso N", "... no-volume").
+// ("... iso N", "... no-volume"), another the GL device ("gl device: vendor / renderer /
+// version").
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -101,10 +102,13 @@ struct HaptConfig {
   // "--projection compute|cpu": at most this many cells are projected and drawn at a time
   // (hapt/CellProjection.h); tests make it small to cross chunk boundaries.
   std::size_t projectionChunkCells = std::size_t(1) << 18;
-  // "--projection compute|cpu", profiling: the fragment stage reads the cell's flat data
-  // from its record (true) or gets it as varyings; the corners are drawn indexed (4
-  // vertices per cell) or as 6 vertices.
-  bool recordFetch = true;
+  // "--projection compute|cpu", profiling: the fragment stage gets the cell's flat data
+  // as varyings (false) or reads it from its record (true: one flat index a triangle
+  // instead of 20–45 floats, but 7–13 vec4 loads a fragment); the corners are drawn
+  // indexed (4 vertices a cell) or as 6 vertices. The defaults are the faster of each
+  // pair on llvmpipe (bench/README.md, "The record draw"); a GPU may differ
+  // (ptvr_hapt_bench draw=all measures them).
+  bool recordFetch = false;
   bool indexedCorners = true;
 };
 

@@ -13,7 +13,7 @@ std::string variantKey(const SceneVariant& v, const HaptConfig& config) {
          (v.volume ? "" : " no-volume") + (v.parallel ? " parallel" : " perspective") +
          (config.projection != HaptProjection::Gs
               ? " projection " + std::string(valueName(config.projection)) +
-                    (config.recordFetch ? "" : " varyings") + (config.indexedCorners ? "" : " unindexed")
+                    (config.recordFetch ? " record-fetch" : "") + (config.indexedCorners ? "" : " unindexed")
               : std::string()) +
          (config.constantFragment ? " constant-fragment" : "") +
          (config.textureBuffers ? " texture-buffers" : "");

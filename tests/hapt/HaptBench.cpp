@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   // Projection compute|cpu, profiling of the record draw (HaptConfig::recordFetch,
   // indexedCorners): a comma-separated list of fetch-indexed, varyings-indexed,
   // fetch-unindexed, varyings-unindexed, or `all`.
-  const std::string recordDraw = argc > 9 ? argv[9] : "fetch-indexed";
+  const std::string recordDraw = argc > 9 ? argv[9] : "varyings-indexed";
   std::vector<std::string> recordDraws;
   for (const char* d : {"fetch-indexed", "varyings-indexed", "fetch-unindexed", "varyings-unindexed"})
     if (recordDraw == "all" || ("," + recordDraw + ",").find(std::string(",") + d + ",") != std::string::npos)
