@@ -29,9 +29,10 @@ modes='*/radix/*cull=on*'
 backend=egl
 grids=/tmp/ptvr-gpu-bench
 out=""
-# Host bytes per tetrahedron while a grid is read and rendered (peak RSS of `ptvr bench`
-# on the 1M grid here, 2026-12, rounded up): the memory check's estimate.
-bytesPerTet=${PTVR_GPU_BENCH_BYTES_PER_TET:-600}
+# Host bytes per tetrahedron while a grid is read and rendered: the memory check's
+# estimate (`ptvr bench` peaked at 803 MiB on the 998,250-tet grid here, its reference
+# included, 2026-12).
+bytesPerTet=${PTVR_GPU_BENCH_BYTES_PER_TET:-850}
 
 usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 while [ $# -gt 0 ]; do
