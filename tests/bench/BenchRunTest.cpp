@@ -310,3 +310,31 @@ TEST(BenchRunTest, ViolationColumnIsTheBenchsCountForTheSorter) {
   ASSERT_EQ(ref.size(), 13u) << table.str();  // "= reference" is two fields
   EXPECT_EQ(ref[10], "-");
 }
+
+// --timing-only (tools/gpu-bench.sh): no reference is rendered, read or cached; the mode
+// is timed and has no error, and the table has no reference row.
+TEST(BenchRunTest, TimingOnlyRendersNoReference) {
+  registerReference();
+  const fs::path dir = freshDir("bench-run-timing-only");
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [16, 16]}, "scenes": [
+      {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk"}]})";
+  const auto scenes = readSceneFile(sceneFile.string(), "");
+  BenchConfig config;
+  config.frames = 2;
+  config.outDir = (dir / "out").string();
+  config.referenceOptions.threads = 2;
+  config.timingOnly = true;
+  std::ostringstream table, progress;
+  const BenchReport report = runBench(scenes, benchModes("reference"), config, table, progress);
+  ASSERT_EQ(report.scenes.size(), 1u) << progress.str();
+  const SceneResult& s = report.scenes[0];
+  ASSERT_EQ(s.modes.size(), 1u) << "the mode alone, no reference row";
+  EXPECT_FALSE(s.modes[0].isReference);
+  EXPECT_EQ(s.modes[0].status, "ok");
+  EXPECT_EQ(s.modes[0].timedFrames, 1);
+  EXPECT_FALSE(s.modes[0].hasError);
+  EXPECT_EQ(progress.str().find("rendering the reference"), std::string::npos) << progress.str();
+  EXPECT_TRUE(!fs::exists(fs::path(config.outDir) / "cache") || fs::is_empty(fs::path(config.outDir) / "cache"));
+  EXPECT_EQ(tableRow(table.str(), "=").size(), 0u) << table.str();
+}
