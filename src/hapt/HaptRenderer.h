@@ -45,7 +45,9 @@
 // prepare(), else 0), "order bytes uploaded" (0 when the order stays on the GPU or was
 // reused), "sort skipped" (1 when the last order was reused or there was nothing to sort)
 // (OrderStage); "tets" and "gpu bytes" (the renderer). A note names the shader variant
-// ("... iso N", "... no-volume").
+// ("... iso N", "... no-volume"), another the GL device ("gl device: vendor / renderer /
+// version").
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -70,6 +72,17 @@ enum class HaptIntegration {
              // function, one 3D fetch per segment (HAPT_PREINT_TABLE; integration/PreintegrationTable.h)
 };
 
+// Where the cells are projected (`--projection`). Every path classifies the same way and
+// gives the fragment stage the same data (hapt/CellProjection.h says how far the images
+// agree).
+enum class HaptProjection {
+  Gs,       // one point per cell; the geometry stage projects it and emits its triangles
+  Compute,  // a compute pass projects the cells into records in drawing order, and a
+            // plain triangle draw reads them (shaders/hapt_project.comp, hapt_cells.vert)
+  Cpu,      // the same records projected on the CPU threads (hapt/CpuProjection.h) and
+            // uploaded
+};
+
 struct HaptConfig {
   std::string backend = "egl";  // egl | osmesa
   std::string sorter = "radix";
@@ -85,6 +98,18 @@ struct HaptConfig {
   bool textureBuffers = false;
   // Empty-space and frustum culling on the CPU (params "cull" = "on" | "off").
   bool cull = true;
+  HaptProjection projection = HaptProjection::Gs;
+  // "--projection compute|cpu": at most this many cells are projected and drawn at a time
+  // (hapt/CellProjection.h); tests make it small to cross chunk boundaries.
+  std::size_t projectionChunkCells = std::size_t(1) << 18;
+  // "--projection compute|cpu", profiling: the fragment stage gets the cell's flat data
+  // as varyings (false) or reads it from its record (true: one flat index a triangle
+  // instead of 20–45 floats, but 7–13 vec4 loads a fragment); the corners are drawn
+  // indexed (4 vertices a cell) or as 6 vertices. The defaults are the faster of each
+  // pair on llvmpipe (bench/README.md, "The record draw"); a GPU may differ
+  // (ptvr_hapt_bench draw=all measures them).
+  bool recordFetch = false;
+  bool indexedCorners = true;
 };
 
 class HaptRenderer : public Renderer {
