@@ -10,13 +10,9 @@
 
 #include <glm/vec3.hpp>
 
-namespace ptvr::reference {
+#include "reference/BoundaryTriangles.h"
 
-struct BoundaryTriangle {
-  std::array<std::uint32_t, 3> v;  // global vertex ids, ordered so entering = all negative
-  std::uint32_t cell;
-  std::uint8_t face;
-};
+namespace ptvr::reference {
 
 struct BoundaryHit {
   double t;       // distance along the ray

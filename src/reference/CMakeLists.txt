@@ -1,5 +1,5 @@
 # The exact CPU reference renderer (ray caster through the tetrahedra); GL-free.
-add_library(ptvr_reference STATIC BoundaryBvh.cpp TetRayCaster.cpp ReferenceRenderer.cpp)
+add_library(ptvr_reference STATIC BoundaryBvh.cpp BoundaryTriangles.cpp TetRayCaster.cpp ReferenceRenderer.cpp)
 target_include_directories(ptvr_reference PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_reference PUBLIC ptvr_core ptvr_render OpenMP::OpenMP_CXX
   PRIVATE ptvr_warnings)
