@@ -47,6 +47,7 @@ LAYERS=(
   "render"
   "stages scene"
   "reference hapt"
+  "raycast"
   "renderers"
   "play"
   "bench viewer"
@@ -55,7 +56,7 @@ LAYERS=(
 # Files whose module is not their folder's (none today; "path module" per line).
 FILE_MODULES=()
 GL_MODULES="gl sort/gl"
-GL_FREE="core io image culling integration sort bricks render scene reference play bench"
+GL_FREE="core io image culling integration sort bricks render scene reference raycast play bench"
 GL_HEADERS='<(GL|EGL|GLES[0-9]*|GLFW|KHR)/|<(GL/)?osmesa\.h>'
 CORE_FORBIDDEN='<(nlohmann|vtk|CLI|OpenEXR|png|imgui)[/.]|"ptvr_(presets|shaders)\.h"'
 

@@ -18,6 +18,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   # images: PNG and OpenEXR through their own libraries (start-up cost: README)
   libpng-dev libopenexr-dev
+  # the raycast renderer's CPU backend: Embree for boundary entries, xsimd for the packet step
+  libembree-dev libxsimd-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # viewer panel and its headless test

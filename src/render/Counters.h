@@ -34,4 +34,8 @@ inline constexpr const char* kSkippedBoundaryFaces = "skipped boundary faces";
 inline constexpr const char* kIsoHits = "iso hits";
 inline constexpr const char* kThreads = "threads";
 
+// The raycast renderer (besides the reference's walk counters above)
+inline constexpr const char* kStepsPerRay = "steps per ray";
+inline constexpr const char* kTerminatedRays = "terminated rays";
+
 }  // namespace ptvr::counter

@@ -1,6 +1,7 @@
 #include "renderers/Builtin.h"
 
 #include "hapt/HaptParams.h"
+#include "raycast/RaycastParams.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 
@@ -13,6 +14,9 @@ void registerBuiltinRenderers() {
   RendererRegistry::instance().add(
       "hapt", "projected tetrahedra on the GPU (HAPT), exact segments (the default)",
       makeHaptRenderer, /*defaultSorter=*/HaptConfig{}.sorter, haptParams());
+  RendererRegistry::instance().add(
+      "raycast", "VF-Ray: exact ray casting through the cells, on the CPU (float, Embree entries)",
+      makeRaycastRenderer, /*defaultSorter=*/{}, raycastParams());
 }
 
 }  // namespace ptvr

@@ -3,5 +3,5 @@
 # Front ends (CLI, bench tests, viewer) link this one.
 add_library(ptvr_builtin_renderers STATIC Builtin.cpp)
 target_include_directories(ptvr_builtin_renderers PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(ptvr_builtin_renderers PUBLIC ptvr_render PRIVATE ptvr_reference ptvr_hapt
+target_link_libraries(ptvr_builtin_renderers PUBLIC ptvr_render PRIVATE ptvr_reference ptvr_hapt ptvr_raycast
   ptvr_warnings)

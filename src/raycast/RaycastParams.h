@@ -1,0 +1,39 @@
+#pragma once
+// The parameters `--renderer raycast` takes (RendererOptions::params: device,
+// max-opacity), declared once beside their parse into RaycastConfig, as hapt/HaptParams.
+#include <memory>
+#include <string>
+
+#include "render/Renderer.h"
+#include "render/RendererParams.h"
+
+namespace ptvr {
+
+enum class RaycastDevice {
+  Cpu,  // OpenMP threads over 16×16 tiles, the float walk of raycast/RayWalk.h
+};
+
+enum class RaycastKernel { Best, Avx2, Sse2, OmpSimd, OneRay };
+
+struct RaycastConfig {
+  RaycastDevice device = RaycastDevice::Cpu;
+  // Early ray termination: a ray stops once its opacity reaches this; 1 walks every ray
+  // to its end (or to a transmittance of exactly 0).
+  float maxOpacity = 0.99f;
+  int threads = 0;  // 0 = OpenMP default
+  // How rays are walked, to measure the kernels against each other (ptvr_raycast_bench):
+  // Best, Avx2, Sse2, OmpSimd: in SIMD packets of 8 (raycast/PacketWalk.h) with that step
+  // kernel; OneRay: one ray at a time (RayWalk::trace). Scenes with iso-surfaces and
+  // meshes past the packets' limits always take OneRay.
+  RaycastKernel kernel = RaycastKernel::Best;
+};
+
+const RendererParams& raycastParams();
+
+// `options` as a RaycastConfig. Throws Error naming the option at fault (checkParams).
+RaycastConfig raycastConfig(const RendererOptions& options);
+
+// The registry's factory for "raycast".
+std::unique_ptr<Renderer> makeRaycastRenderer(const RendererOptions& options);
+
+}  // namespace ptvr

@@ -1,0 +1,167 @@
+#include "raycast/RaycastRenderer.h"
+
+#include <algorithm>
+#include <string>
+
+#include <omp.h>
+
+#include "core/Clock.h"
+#include "core/Error.h"
+#include "culling/EmptySpaceCulling.h"
+#include "raycast/BoundaryEntries.h"
+#include "raycast/PacketLanes.h"
+#include "raycast/PacketWalk.h"
+#include "raycast/RayWalk.h"
+#include "raycast/WalkMesh.h"
+#include "render/Counters.h"
+
+namespace ptvr {
+
+namespace {
+
+constexpr int kTile = 16;
+
+std::vector<float> sortedIsoValues(const Scene& scene) {
+  std::vector<float> v;
+  for (const auto& s : scene.isoSurfaces) v.push_back(float(s.value));
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+}  // namespace
+
+RaycastRenderer::RaycastRenderer(RaycastConfig config) : config_(config) {}
+RaycastRenderer::~RaycastRenderer() = default;
+
+void RaycastRenderer::prepare(const Scene& scene, FrameStats& stats) {
+  const TetMesh& mesh = *scene.mesh;
+  const auto t0 = Clock::now();
+  if (!mesh_ || meshId_ != mesh.id() || array_ != scene.array) {
+    entries_.reset();
+    mesh_ = std::make_unique<raycast::WalkMesh>(raycast::WalkMesh::build(mesh, scene.array));
+    entries_ = std::make_unique<raycast::BoundaryEntries>(*mesh_);
+    meshId_ = mesh.id();
+    array_ = scene.array;
+    revision_ = mesh.arrays[scene.array].revision;
+    cullValid_ = false;
+  } else if (revision_ != mesh.arrays[scene.array].revision) {
+    mesh_->setScalars(mesh.arrays[scene.array].values);
+    revision_ = mesh.arrays[scene.array].revision;
+    cullValid_ = false;
+  }
+  stats.addPhase("prepare", secondsSince(t0));
+}
+
+void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
+  const auto t0 = Clock::now();
+  const std::vector<float> iso = sortedIsoValues(scene);
+  if (!cullValid_ || !sameOpacityCurve(cullTf_, scene.tf) || cullIso_ != iso ||
+      cullVolume_ != scene.volume) {
+    const TetMesh& mesh = *scene.mesh;
+    const auto ranges = cellScalarRanges(mesh, mesh.arrays[scene.array].values);
+    visible_.assign(mesh.cellCount(), 0);
+    const auto kept = visibleCells(scene.tf, ranges, iso, scene.volume);
+    for (const std::uint32_t c : kept) visible_[c] = 1;
+    culled_ = mesh.cellCount() - kept.size();
+    cullTf_ = scene.tf;
+    cullIso_ = iso;
+    cullVolume_ = scene.volume;
+    cullValid_ = true;
+  }
+  stats.addPhase("cull", secondsSince(t0));
+}
+
+ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
+  if (!scene.mesh) throw Error("raycast: the scene has no mesh");
+  if (scene.width <= 0 || scene.height <= 0)
+    throw Error("raycast: image size " + std::to_string(scene.width) + "x" +
+                std::to_string(scene.height) + " is empty");
+  if (scene.array >= scene.mesh->arrays.size())
+    throw Error("raycast: no point array " + std::to_string(scene.array) + " (the mesh has " +
+                std::to_string(scene.mesh->arrays.size()) + ")");
+  prepare(scene, stats);
+  cull(scene, stats);
+
+  const auto t0 = Clock::now();
+  const TetMesh& mesh = *scene.mesh;
+  const raycast::FloatTransfer tf(scene.tf);
+  static const std::vector<glm::vec3> kNoGradients;
+  const bool lit = !scene.isoSurfaces.empty() && scene.light.needsNormals();
+  const std::vector<glm::vec3>& gradients = lit ? mesh.vertexGradients(scene.array) : kNoGradients;
+  raycast::WalkSettings settings{scene.isoSurfaces, scene.light, scene.light.position - mesh.origin,
+                                 scene.volume, config_.maxOpacity};
+  const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
+
+  ImageRGBA image(scene.width, scene.height);
+  const int tilesX = (scene.width + kTile - 1) / kTile, tilesY = (scene.height + kTile - 1) / kTile;
+  const int tiles = tilesX * tilesY;
+  // Rays in the mesh's local coordinates (the camera shifted by −origin in double).
+  Camera localCamera = scene.camera;
+  localCamera.position -= mesh.origin;
+  localCamera.focalPoint -= mesh.origin;
+  const bool packets = config_.kernel != RaycastKernel::OneRay && !walk.hasSurfaces() &&
+                       raycast::packetsFit(*mesh_);
+  const raycast::PacketKernel kernel =
+      config_.kernel == RaycastKernel::Avx2      ? raycast::PacketKernel::Avx2
+      : config_.kernel == RaycastKernel::Sse2    ? raycast::PacketKernel::Sse2
+      : config_.kernel == RaycastKernel::OmpSimd ? raycast::PacketKernel::OmpSimd
+                                                 : raycast::PacketKernel::Best;
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  raycast::WalkCounters total;
+#pragma omp parallel num_threads(threads)
+  {
+    raycast::WalkCounters counters;
+#pragma omp for schedule(dynamic, 1)
+    for (int tile = 0; tile < tiles; ++tile) {
+      const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+      const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
+      raycast::WalkRay rays[kTile * kTile];
+      glm::vec4 colours[kTile * kTile];
+      std::size_t n = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          rays[n++] = walk.toWalk(localCamera.pixelRay(x, y, scene.width, scene.height));
+      if (packets) {
+        raycast::tracePacketed(walk, rays, n, colours, counters, kernel);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) colours[i] = walk.trace(rays[i], counters);
+      }
+      n = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          float* p = image.at(x, y);
+          for (int k = 0; k < 4; ++k) p[k] = colours[n][k];
+          ++n;
+        }
+    }
+#pragma omp critical(ptvr_raycast_counters)
+    total += counters;
+  }
+  stats.addPhase("trace", secondsSince(t0));
+  stats.setCounter(counter::kTets, double(mesh.cellCount()));
+  stats.setCounter(counter::kRays, double(total.rays));
+  stats.setCounter(counter::kCellSegments, double(total.steps));
+  stats.setCounter(counter::kStepsPerRay, total.rays ? double(total.steps) / double(total.rays) : 0.0);
+  stats.setCounter(counter::kBoundaryEntries, double(total.entries));
+  stats.setCounter(counter::kBoundaryReentries, double(total.reentries));
+  stats.setCounter(counter::kTerminatedRays, double(total.terminated));
+  stats.setCounter(counter::kWalkFallbacks, double(total.fallbacks));
+  stats.setCounter(counter::kWalkStepLimits, double(total.stepLimits));
+  stats.setCounter(counter::kPieces, double(total.pieces));
+  stats.setCounter(counter::kIsoHits, double(total.isoHits));
+  stats.setCounter(counter::kCellsCulled, double(culled_));
+  stats.setCounter(counter::kSkippedBoundaryFaces, double(mesh_->skippedBoundaryFaces));
+  stats.setCounter(counter::kThreads, double(threads));
+  stats.notes.push_back(std::string("raycast: device cpu (the only backend built), ") +
+                        (packets ? std::string("rays in SIMD packets of 8 (") +
+                                       (kernel == raycast::PacketKernel::OmpSimd ? "omp simd"
+                                        : kernel == raycast::PacketKernel::Sse2 || !raycast::avx2Available() ? "SSE2"
+                                                                                 : "AVX2") + ")"
+                                 : std::string("one ray at a time")));
+  if (total.stepLimits > 0)
+    stats.notes.push_back("raycast: " + std::to_string(total.stepLimits) +
+                          " walks hit the step limit (inconsistent or overlapping cells)");
+  return image;
+}
+
+}  // namespace ptvr

@@ -1,0 +1,58 @@
+#pragma once
+// The VF-Ray renderer ("--renderer raycast", Maximo 2010's visible-face driven ray
+// casting): one ray per pixel centre enters the mesh at a boundary face, walks it cell
+// by cell through face adjacency (raycast/RayWalk.h) and integrates every cell segment
+// exactly, front to back, with early ray termination. No visibility sort, so no
+// visibility violations. A frame's phases:
+//   "prepare"  once per mesh and array: the float walk mesh (raycast/WalkMesh.h) and the
+//              Embree scene over its boundary (raycast/BoundaryEntries.h); a new time
+//              step (PointArray::revision) replaces the scalars only.
+//   "cull"     when the opacity curve, the iso-values or the volume switch change: one
+//              byte per cell, set where the cell can contribute (culling/
+//              EmptySpaceCulling.h); the others cost a step and no integration.
+//   "trace"    OpenMP over 16×16 tiles.
+// Counters (render/Counters.h): rays, cell segments, steps per ray, boundary entries,
+// boundary re-entries, terminated rays, walk fallbacks, walk step limits, pieces, iso
+// hits, cells culled, skipped boundary faces, threads. A note says which device ran and
+// why.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "raycast/RaycastParams.h"
+#include "render/Renderer.h"
+
+namespace ptvr {
+
+namespace raycast {
+struct WalkMesh;
+class BoundaryEntries;
+}  // namespace raycast
+
+class RaycastRenderer : public Renderer {
+public:
+  explicit RaycastRenderer(RaycastConfig config = {});
+  ~RaycastRenderer() override;
+  std::string name() const override { return "raycast"; }
+  ImageRGBA render(const Scene& scene, FrameStats& stats) override;
+
+private:
+  void prepare(const Scene& scene, FrameStats& stats);
+  void cull(const Scene& scene, FrameStats& stats);
+
+  RaycastConfig config_;
+  // What "prepare" built, and what it was built from.
+  std::unique_ptr<raycast::WalkMesh> mesh_;
+  std::unique_ptr<raycast::BoundaryEntries> entries_;
+  std::uint64_t meshId_ = 0, revision_ = 0;
+  std::size_t array_ = 0;
+  // What "cull" computed, and from what.
+  std::vector<std::uint8_t> visible_;
+  std::size_t culled_ = 0;
+  TransferFunction cullTf_;
+  std::vector<float> cullIso_;
+  bool cullVolume_ = true, cullValid_ = false;
+};
+
+}  // namespace ptvr
