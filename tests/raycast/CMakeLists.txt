@@ -4,3 +4,14 @@ ptvr_add_test(raycast_renderer_test LABELS cpu
 # The walk variants side by side (not a test): build/release/tests/raycast/ptvr_raycast_bench.
 add_executable(ptvr_raycast_bench RaycastBench.cpp)
 target_link_libraries(ptvr_raycast_bench PRIVATE ptvr_raycast ptvr_scene ptvr_warnings)
+# The default settings against the reference on real meshes (bundled and shared).
+ptvr_add_test(raycast_real_mesh_test LABELS cpu
+  SOURCES RaycastRealMeshTest.cpp
+  LIBS ptvr_raycast ptvr_reference ptvr_scene ptvr_image)
+# The stability cases of tests/stability (their meshes and views shared through
+# tests/stability/StabilityCases.h).
+ptvr_add_test(raycast_stability_test LABELS cpu
+  SOURCES RaycastStabilityTest.cpp
+  LIBS ptvr_raycast ptvr_reference ptvr_image)
+target_include_directories(raycast_stability_test PRIVATE "${PROJECT_SOURCE_DIR}/tests"
+  "${PROJECT_SOURCE_DIR}")
