@@ -15,3 +15,8 @@ ptvr_add_test(raycast_stability_test LABELS cpu
   LIBS ptvr_raycast ptvr_reference ptvr_image)
 target_include_directories(raycast_stability_test PRIVATE "${PROJECT_SOURCE_DIR}/tests"
   "${PROJECT_SOURCE_DIR}")
+# `ptvr render --renderer raycast --stats` reports the walk's counters.
+add_test(NAME cli.render.raycast_stats COMMAND ptvr render meshes/post.vtk --renderer raycast
+  --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.raycast_stats PROPERTIES LABELS cpu
+  PASS_REGULAR_EXPRESSION "steps per ray: [0-9.]+\n.*boundary re-entries: [0-9]+\n.*terminated rays: [0-9]+\n.*note: raycast: device cpu")

@@ -80,8 +80,11 @@ TEST(RaycastStabilityTest, DegenerateCellsMatchReference) {
     const Scene s = makeScene(c.mesh, c.view, constantTf(2.0));
     FrameStats stats;
     const ImageRGBA img = raycast(s, &stats);
-    for (const auto& [n, v] : stats.counters)
-      if (n == counter::kWalkStepLimits) EXPECT_EQ(v, 0) << c.name;
+    for (const auto& [n, v] : stats.counters) {
+      if (n == counter::kWalkStepLimits) {
+        EXPECT_EQ(v, 0) << c.name;
+      }
+    }
     EXPECT_TRUE(agree("degenerate-" + c.name, img, reference(s), kMax, kMean));
   }
 }
