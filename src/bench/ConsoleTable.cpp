@@ -48,6 +48,18 @@ void printRow(std::ostream& os, const ModeResult& r) {
                 r.warmupSeconds * 1e3, r.error.rmse, r.error.psnr, r.error.maxAbs,
                 100 * r.error.fractionOver1_255, viol, drawn, r.peakRssMiB);
   os << buf;
+  // Ray casters (raycast) say how their rays walked: no sort, so these stand where the
+  // violations stand for the projected renderers.
+  const double stepsPerRay = counter(r.counters, counter::kStepsPerRay);
+  if (stepsPerRay >= 0) {
+    std::snprintf(buf, sizeof buf,
+                  "    walk: %.1f steps per ray (%.0f through transparent cells), %.0f boundary "
+                  "re-entries, %.0f of %.0f rays terminated early\n",
+                  stepsPerRay, counter(r.counters, counter::kTransparentSteps),
+                  counter(r.counters, counter::kBoundaryReentries),
+                  counter(r.counters, counter::kTerminatedRays), counter(r.counters, counter::kRays));
+    os << buf;
+  }
 }
 
 void printHeader(std::ostream& os) {

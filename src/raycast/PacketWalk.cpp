@@ -117,6 +117,8 @@ private:
     const float t1 = L.t0[l];
     if (walk_.visible()[L.segCell[l]])
       walk_.integrateVolume(L.segT0[l], t1, L.segS0[l], L.s0[l], ray, r.acc);
+    else
+      ++counters_.transparentSteps;
     const bool opaque = walk_.opaque(r.acc);
     const bool limit = ++r.steps >= walk_.maxSteps();
     const bool ends = L.next[l] == kNoCell || !(t1 < ray.tFar) || opaque;

@@ -136,7 +136,10 @@ float RayWalk::walk(const Entry& entry, const WalkRay& ray, FloatAccumulator& ac
     }
     t1 = std::max(t1, t0);
     ++counters.steps;
-    if (visible_[cell]) integrate(st, cell, t0, t1, s0, s1, wOut, idOut, ray, acc, counters);
+    if (visible_[cell])
+      integrate(st, cell, t0, t1, s0, s1, wOut, idOut, ray, acc, counters);
+    else
+      ++counters.transparentSteps;
     // The slot of the vertex opposite the exit face gives the neighbour across it.
     const std::uint32_t opposite = st.ids[k2];
     const int slot = cv.x == opposite ? 0 : cv.y == opposite ? 1 : cv.z == opposite ? 2 : 3;

@@ -34,6 +34,7 @@ namespace ptvr::raycast {
 struct WalkCounters {
   std::uint64_t rays = 0;
   std::uint64_t steps = 0;       // cell segments walked (including those before tNear)
+  std::uint64_t transparentSteps = 0;  // of which through culled (transparent) cells
   std::uint64_t entries = 0;     // walks started at a boundary entry
   std::uint64_t reentries = 0;   // entries after the first on one ray
   std::uint64_t terminated = 0;  // rays stopped by early ray termination
@@ -45,6 +46,7 @@ struct WalkCounters {
   WalkCounters& operator+=(const WalkCounters& o) {
     rays += o.rays;
     steps += o.steps;
+    transparentSteps += o.transparentSteps;
     entries += o.entries;
     reentries += o.reentries;
     terminated += o.terminated;

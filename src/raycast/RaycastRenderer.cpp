@@ -142,6 +142,7 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   stats.setCounter(counter::kRays, double(total.rays));
   stats.setCounter(counter::kCellSegments, double(total.steps));
   stats.setCounter(counter::kStepsPerRay, total.rays ? double(total.steps) / double(total.rays) : 0.0);
+  stats.setCounter(counter::kTransparentSteps, double(total.transparentSteps));
   stats.setCounter(counter::kBoundaryEntries, double(total.entries));
   stats.setCounter(counter::kBoundaryReentries, double(total.reentries));
   stats.setCounter(counter::kTerminatedRays, double(total.terminated));

@@ -37,5 +37,8 @@ inline constexpr const char* kThreads = "threads";
 // The raycast renderer (besides the reference's walk counters above)
 inline constexpr const char* kStepsPerRay = "steps per ray";
 inline constexpr const char* kTerminatedRays = "terminated rays";
+// Steps through cells the transfer function makes transparent (a step, no integration):
+// what skipping runs of empty space could save at most.
+inline constexpr const char* kTransparentSteps = "transparent steps";
 
 }  // namespace ptvr::counter

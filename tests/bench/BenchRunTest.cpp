@@ -338,3 +338,33 @@ TEST(BenchRunTest, TimingOnlyRendersNoReference) {
   EXPECT_TRUE(!fs::exists(fs::path(config.outDir) / "cache") || fs::is_empty(fs::path(config.outDir) / "cache"));
   EXPECT_EQ(tableRow(table.str(), "=").size(), 0u) << table.str();
 }
+
+// A ray caster's row is followed by how its rays walked (it has no sort to violate).
+TEST(BenchRunTest, RaycastRowSaysHowTheRaysWalked) {
+  registerReference();
+  const fs::path dir = freshDir("bench-run-raycast");
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [16, 16]}, "scenes": [
+      {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "azimuth": 30,
+       "elevation": 20}]})";
+  const auto scenes = readSceneFile(sceneFile.string(), "");
+  const auto modes = selectModes("raycast/*/max-opacity=0.99");
+  ASSERT_EQ(modes.size(), 1u);
+  BenchConfig config;
+  config.frames = 1;
+  config.outDir = (dir / "out").string();
+  config.referenceOptions.threads = 2;
+  std::ostringstream table, progress;
+  const BenchReport report = runBench(scenes, modes, config, table, progress);
+  ASSERT_EQ(report.scenes.size(), 1u) << progress.str();
+  ASSERT_EQ(report.scenes[0].modes.size(), 2u);
+  const ModeResult& r = report.scenes[0].modes[1];
+  ASSERT_EQ(r.status, "ok");
+  double rays = -1;
+  for (const auto& [k, v] : r.counters)
+    if (k == "rays") rays = v;
+  EXPECT_EQ(rays, 256);
+  EXPECT_NE(table.str().find("steps per ray ("), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("boundary re-entries, "), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find(" of 256 rays terminated early"), std::string::npos) << table.str();
+}

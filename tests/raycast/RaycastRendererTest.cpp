@@ -254,6 +254,10 @@ TEST(RaycastRendererTest, CountersAndTransparentCells) {
   FrameStats culled;
   const ImageRGBA img = raycast(t, 1.f, &culled);
   EXPECT_GT(counterOf(culled, counter::kCellsCulled), 0);
+  // The culled cells are stepped through (transparent steps), the others integrated.
+  EXPECT_GT(counterOf(culled, counter::kTransparentSteps), 0);
+  EXPECT_LT(counterOf(culled, counter::kTransparentSteps), counterOf(culled, counter::kCellSegments));
+  EXPECT_EQ(counterOf(stats, counter::kTransparentSteps), 0);
   EXPECT_LE(diff(img, reference(t)).maxAbs, 1e-5);
 }
 
