@@ -64,7 +64,7 @@ struct WalkSettings {
   Light light;
   glm::dvec3 lightLocal{0.0};  // the point light, local (origin-relative) coordinates
   bool volume = true;
-  float maxOpacity = 0.99f;  // ≥ 1: no early termination
+  float maxOpacity = 0.999f;  // ≥ 1: no early termination
 };
 
 // A ray in the walk's normalised space: o the point of the line nearest the mesh centre

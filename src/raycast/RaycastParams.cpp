@@ -19,7 +19,7 @@ const RendererParams& raycastParams() {
        "where the walk runs: cpu (OpenMP tiles of float rays, Embree entries); the GL "
        "compute backend is not built yet"},
       // The values are the ones the bench measures; the default is RaycastConfig's.
-      {kMaxOpacity, {"0.99", "0.999", "0.95", "1"}, "0.99",
+      {kMaxOpacity, {"0.999", "0.99", "0.95", "1"}, "0.999",
        "early ray termination: a ray stops once its opacity reaches this (1: never)"},
   };
   return declared;

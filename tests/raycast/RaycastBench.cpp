@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   scene::ViewOptions view;
   view.mesh.path = argv[1];
   int rounds = 5, threads = 0;
-  float maxOpacity = 0.99f;
+  float maxOpacity = RaycastConfig{}.maxOpacity;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--q") view.mesh.qFile = v;

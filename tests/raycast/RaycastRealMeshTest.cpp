@@ -1,4 +1,4 @@
-// The raycast renderer in its default settings (early termination at 0.99 included)
+// The raycast renderer in its default settings (early termination at 0.999 included)
 // against the exact reference on real meshes, with the bounds: RMSE ≤ 0.002 and
 // max ≤ 3/255 over premultiplied RGBA. post.vtk is bundled; Oxygen Post (re-entering,
 // 513k cells) and SPX are read from the shared meshes and skipped where absent. Small

@@ -263,7 +263,7 @@ TEST(RaycastRendererTest, CountersAndTransparentCells) {
 
 TEST(RaycastRendererTest, ParamsAreDeclaredAndChecked) {
   RendererOptions options;
-  EXPECT_EQ(raycastConfig(options).maxOpacity, 0.99f);
+  EXPECT_EQ(raycastConfig(options).maxOpacity, 0.999f);
   options.params["max-opacity"] = "1";
   EXPECT_EQ(raycastConfig(options).maxOpacity, 1.f);
   options.params["max-opacity"] = "2";
