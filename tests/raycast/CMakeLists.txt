@@ -20,3 +20,15 @@ add_test(NAME cli.render.raycast_stats COMMAND ptvr render meshes/post.vtk --ren
   --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.render.raycast_stats PROPERTIES LABELS cpu
   PASS_REGULAR_EXPRESSION "steps per ray: [0-9.]+\n.*boundary re-entries: [0-9]+\n.*terminated rays: [0-9]+\n.*note: raycast: device cpu")
+# The viewer and the player drive raycast as they drive hapt (the registry's renderer).
+add_test(NAME raycast.view_vs_render COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast
+  -DMESH=${PROJECT_SOURCE_DIR}/meshes/post.vtk
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/view_raycast.cmake")
+set_tests_properties(raycast.view_vs_render PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
+  TIMEOUT 180)
+add_test(NAME cli.play.raycast COMMAND ptvr play tests/play/data/two.pvd --renderer raycast
+  --size 32,24 --stats -o ${PTVR_TEST_OUTPUT}/play/raycast/%02d.png
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.play.raycast PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
+  "renderer raycast, 32x24.*playback: 2 frames")

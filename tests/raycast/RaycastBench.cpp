@@ -101,10 +101,12 @@ int main(int argc, char** argv) {
   std::printf("%s: %dx%d, %zu cells, %d rounds\n", view.mesh.path.c_str(), s.width, s.height,
               mesh.cellCount(), rounds);
   for (const auto& v : variants)
-    std::printf("  %-28s cpu %7.1f ms  wall %7.1f ms  steps %.0f (%.1f per ray) pieces %.0f terminated %.0f\n",
+    std::printf("  %-28s cpu %7.1f ms  wall %7.1f ms  steps %.0f (%.1f per ray, %.0f transparent) "
+                "pieces %.0f terminated %.0f\n",
                 v.name, 1e3 * median(v.cpu), 1e3 * median(v.wall),
                 counterOf(v.stats, counter::kCellSegments), counterOf(v.stats, counter::kStepsPerRay),
-                counterOf(v.stats, counter::kPieces), counterOf(v.stats, counter::kTerminatedRays));
+                counterOf(v.stats, counter::kTransparentSteps), counterOf(v.stats, counter::kPieces),
+                counterOf(v.stats, counter::kTerminatedRays));
   bool same = true;
   for (const auto& v : variants) same = same && v.image.pixels == variants[0].image.pixels;
   std::printf("  images %s\n", same ? "identical" : "DIFFER");
