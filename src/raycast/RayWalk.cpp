@@ -30,11 +30,6 @@ WalkRay RayWalk::toWalk(const Ray& ray) const {
           float(ray.tFar * inv - shift)};
 }
 
-bool RayWalk::opaque(const FloatAccumulator& acc) const {
-  return acc.transmittance <= 0.f ||
-         (settings_.maxOpacity < 1.f && acc.alpha() >= settings_.maxOpacity);
-}
-
 glm::vec4 RayWalk::trace(const WalkRay& ray, WalkCounters& counters) const {
   ++counters.rays;
   FloatAccumulator acc;

@@ -138,7 +138,12 @@ public:
   // scenes without surfaces.
   void integrateVolume(float t0, float t1, float s0, float s1, const WalkRay& ray,
                        FloatAccumulator& acc) const;
-  bool opaque(const FloatAccumulator& acc) const;
+  // Inline: called after every integrated segment of every lane (2.6% of a frame's
+  // samples out of line, perf on Oxygen Post at 512²).
+  bool opaque(const FloatAccumulator& acc) const {
+    return acc.transmittance <= 0.f ||
+           (settings_.maxOpacity < 1.f && acc.alpha() >= settings_.maxOpacity);
+  }
 
 private:
   using State = WalkFace;
