@@ -20,7 +20,7 @@ struct RaycastConfig {
   // Early ray termination: a ray stops once its opacity reaches this; 1 walks every ray
   // to its end (or to a transmittance of exactly 0). 0.999, not 0.99: at 0.99 the Kuhn
   // 55³ grid at 512² (default transfer function) is RMSE 0.0032 off the reference, over
-  // the 0.002 the renderer must keep; 0.999 gives 2.7e-4 for 6–19% more time than 0.99
+  // the 0.002 the renderer must keep; 0.999 gives 2.7e-4 for 11–19% more time than 0.99
   // (bench/README.md, "raycast").
   float maxOpacity = 0.999f;
   int threads = 0;  // 0 = OpenMP default
