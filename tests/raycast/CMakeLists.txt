@@ -32,3 +32,11 @@ add_test(NAME cli.play.raycast COMMAND ptvr play tests/play/data/two.pvd --rende
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.play.raycast PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
   "renderer raycast, 32x24.*playback: 2 frames")
+# The defaults against the reference where early termination matters most (a Kuhn grid,
+# rays that reach high opacity); about 3 s.
+if(TARGET ptvr_make_grid)
+  add_test(NAME raycast.kuhn_default_vs_reference COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
+    -DMAKE_GRID=$<TARGET_FILE:ptvr_make_grid> -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/kuhn_default_vs_reference.cmake")
+  set_tests_properties(raycast.kuhn_default_vs_reference PROPERTIES LABELS cpu)
+endif()
