@@ -14,6 +14,7 @@ option(PTVR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PTVR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PTVR_WITH_OSMESA "Build the OSMesa headless backend" ON)
 option(PTVR_WITH_GLFW "Build the GLFW window backend (viewer)" ON)
+option(PTVR_BUILD_PYTHON "Build the Python module (import ptvr) when pybind11 is found" ON)
 
 # Warnings on for our own targets only (not for third-party headers).
 add_library(ptvr_warnings INTERFACE)
@@ -54,7 +55,7 @@ if(PTVR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 # Order follows the pipeline; a directory joins the build once it has a CMakeLists.txt.
-foreach(dir shaders src sort src/cli tools tests)
+foreach(dir shaders src sort src/cli src/python tools tests)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

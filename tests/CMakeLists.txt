@@ -27,7 +27,7 @@ function(ptvr_cli_error name regex)
   set_tests_properties(cli.error.${name} PROPERTIES LABELS cpu)
 endfunction()
 
-foreach(dir core io gl image render reference culling integration stages hapt sort scene iso stability play fuzz bench cli viewer)
+foreach(dir core io gl image render reference culling integration stages hapt sort scene iso stability play fuzz bench cli viewer python)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

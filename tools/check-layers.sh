@@ -50,7 +50,7 @@ LAYERS=(
   "renderers"
   "play"
   "bench viewer"
-  "cli"
+  "cli python"
 )
 # Files whose module is not their folder's (none today; "path module" per line).
 FILE_MODULES=()

@@ -24,6 +24,9 @@ packages=(
   libimgui-dev xvfb xauth
   # bench plots
   python3 python3-matplotlib python3-numpy
+  # the Python module (import ptvr): pybind11 and the headers to build it, pytest and
+  # meshio for its tests, pip for `pip install .` and the PyPI pieces below
+  pybind11-dev python3-dev python3-pytest python3-meshio python3-pip
 )
 
 missing=()
@@ -35,13 +38,14 @@ done
 
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "install-deps: done"
 fi
-
-echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "install-deps: done"
+# What Debian lacks for the Python module (scikit-build-core, PyVista), from PyPI.
+bash "$(dirname "$0")/install-python-deps.sh"

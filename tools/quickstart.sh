@@ -5,8 +5,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 bash tools/build.sh release
+# The Python module, for Debian's python3 (README: Python): into /usr/local as root, else
+# into the user's site-packages (which /usr/bin/python3 also reads).
+user=()
+if [ "$(id -u)" -ne 0 ]; then user=(--user); fi
+/usr/bin/python3 -m pip install -q --break-system-packages --root-user-action=ignore --no-build-isolation "${user[@]}" .
 mkdir -p out
 ./build/release/ptvr render meshes/post.vtk -o out/post.png --elevation 35 --azimuth 20 --stats
 echo
 echo "quickstart: the bundled mesh (meshes/post.vtk) is rendered to $(pwd)/out/post.png"
 echo "quickstart: try  ./build/release/ptvr --help  and  ./build/release/ptvr info meshes/post.vtk"
+echo "quickstart: and  /usr/bin/python3 -c 'import ptvr; print(ptvr.read(\"meshes/post.vtk\"))'"

@@ -11,6 +11,7 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "image/ImageIO.h"
+#include "scene/FrameRenderer.h"
 #include "scene/ViewArgs.h"
 #include "sort/Sorter.h"
 
@@ -34,7 +35,7 @@ void printViolations(const Scene& scene, const std::string& renderer, const Rend
 }
 
 void printStats(const Scene& scene, const std::string& renderer, const FrameStats& stats,
-                double loadSeconds, double writeSeconds) {
+                double loadSeconds, double frameSeconds, double writeSeconds) {
   std::ostream& os = std::cerr;
   os << "frame: renderer " << renderer << ", " << scene.width << "x" << scene.height << ", "
      << scene.mesh->cellCount() << " cells, array '" << scene.mesh->arrays[scene.array].name
@@ -46,6 +47,9 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
     os << "  " << std::left << std::setw(7) << name << std::right << std::setw(10) << s * 1e3
        << " ms\n";
   os << "  write  " << std::setw(10) << writeSeconds * 1e3 << " ms\n";
+  // The whole frame call (scene, renderer and its context, every phase): what Python's
+  // ptvr.render pays too, as its stats["frame_seconds"].
+  os << "  frame  " << std::setw(10) << frameSeconds * 1e3 << " ms (scene, renderer, phases)\n";
   for (const auto& [name, v] : stats.counters) {
     os << "  " << name << ": ";
     if (v == std::floor(v) && std::abs(v) < 1e15)
@@ -76,21 +80,22 @@ Run addRenderCommand(CLI::App& app) {
     if (!*cmd) return -1;
     const auto t0 = Clock::now();
     const TetMesh mesh = scene::loadMesh(view->mesh, scene::ArraysNeeded::Mapped);
-    const Scene scene = scene::makeScene(mesh, *view);
     const glm::dvec3 background = scene::parseBackground(view->background);
     const double loadSeconds = secondsSince(t0);
 
-    RendererOptions ro = scene::makeRendererOptions(*view);
-    ro.progress = *progress || isatty(STDERR_FILENO);
-    auto renderer = RendererRegistry::instance().create(view->renderer, ro);
-    FrameStats stats;
-    const ImageRGBA image = renderer->render(scene, stats);
+    // The frame path Python's ptvr.render takes too (scene/FrameRenderer.h).
+    scene::FrameRenderer frameRenderer;
+    const scene::Frame frame = frameRenderer.render(mesh, *view, *progress || isatty(STDERR_FILENO));
+    const Scene& scene = frame.scene;
+    const ImageRGBA& image = frame.image;
+    const FrameStats& stats = frame.stats;
+    const RendererOptions& ro = frame.rendererOptions;
 
     const auto t1 = Clock::now();
     writeImage(image, *out, glm::vec3(background));
     const double writeSeconds = secondsSince(t1);
     if (view->stats) {
-      printStats(scene, view->renderer, stats, loadSeconds, writeSeconds);
+      printStats(scene, view->renderer, stats, loadSeconds, frame.seconds, writeSeconds);
       printViolations(scene, view->renderer, ro);
     }
     std::cerr << "ptvr render: wrote " << *out << " (" << scene.width << "x" << scene.height

@@ -13,12 +13,33 @@
 
 namespace ptvr {
 
-void TetMesh::setWorldPositions(const std::vector<glm::dvec3>& world) {
+namespace {
+
+// The origin is the bounds centre (in double); positions are float offsets from it.
+template <class T>
+void setWorld(const T* xyz, std::size_t count, glm::dvec3& origin, std::vector<glm::vec3>& positions) {
+  auto at = [xyz](std::size_t i) { return glm::dvec3(double(xyz[3 * i]), double(xyz[3 * i + 1]), double(xyz[3 * i + 2])); };
   Bounds b;
-  for (const auto& p : world) b.extend(p);
+  for (std::size_t i = 0; i < count; ++i) b.extend(at(i));
   origin = b.empty() ? glm::dvec3(0.0) : b.center();
-  positions.resize(world.size());
-  for (std::size_t i = 0; i < world.size(); ++i) positions[i] = glm::vec3(world[i] - origin);
+  positions.resize(count);
+  for (std::size_t i = 0; i < count; ++i) positions[i] = glm::vec3(at(i) - origin);
+}
+
+}  // namespace
+
+void TetMesh::setWorldPositions(const std::vector<glm::dvec3>& world) {
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+  setWorldPositions(world.empty() ? nullptr : &world[0].x, world.size());
+}
+
+void TetMesh::setWorldPositions(const double* xyz, std::size_t count) {
+  setWorld(xyz, count, origin, positions);
+  invalidate();
+}
+
+void TetMesh::setWorldPositions(const float* xyz, std::size_t count) {
+  setWorld(xyz, count, origin, positions);
   invalidate();
 }
 

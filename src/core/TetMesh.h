@@ -77,6 +77,9 @@ public:
 
   // Sets positions from world coordinates, choosing the origin at the bounds centre.
   void setWorldPositions(const std::vector<glm::dvec3>& world);
+  // The same from `count` packed x,y,z triples (NumPy arrays, for Python), read once.
+  void setWorldPositions(const double* xyz, std::size_t count);
+  void setWorldPositions(const float* xyz, std::size_t count);
 
   // Index of the array called `name`; throws Error listing the available names.
   // An empty name selects the first array (throws if there is none).

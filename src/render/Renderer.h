@@ -26,6 +26,7 @@ struct RendererOptions {
   // not declared with an Error that lists the valid ones. A key not given takes its
   // declared default.
   ParamValues params;
+  bool operator==(const RendererOptions&) const = default;
 };
 
 class Renderer {

@@ -61,12 +61,16 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   // (as ParaView applies a preset); a file is in data units as written. --scalar-range
   // rescales either.
   const auto& t = view.tf;
-  try {
-    scene.tf = loadTransferFunction(t.tf);
-  } catch (const Error& e) {
-    throw Error(std::string("--tf: ") + e.what());
+  if (t.function) {
+    scene.tf = *t.function;
+  } else {
+    try {
+      scene.tf = loadTransferFunction(t.tf);
+    } catch (const Error& e) {
+      throw Error(std::string("--tf: ") + e.what());
+    }
   }
-  const bool isPreset = isShippedPreset(t.tf);
+  const bool isPreset = t.function ? t.fitToData : isShippedPreset(t.tf);
   if (t.scalarRange) {
     const auto [lo, hi] = parsePair("--scalar-range", *t.scalarRange);
     if (!(lo <= hi)) throw Error("--scalar-range: '" + *t.scalarRange + "': lo must not exceed hi");

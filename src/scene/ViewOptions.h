@@ -37,6 +37,11 @@ struct TfOptions {
   std::string tf = "default";
   std::optional<std::string> scalarRange;
   std::optional<double> unitDistance;
+  // A transfer function given as data (Python's ptvr.TransferFunction), used instead of
+  // `tf`; `fitToData`: it is defined on [0,1] and fitted to the array's range, as a
+  // shipped preset is. --scalar-range and --unit-distance apply to it as to a file's.
+  std::optional<TransferFunction> function;
+  bool fitToData = false;
 };
 
 struct IsoOptions {

@@ -1,0 +1,41 @@
+#pragma once
+// One frame as `ptvr render` makes it, for every front end that renders a mesh from the
+// shared options (the CLI's render command, Python's ptvr.render): the scene from
+// makeScene, the renderer from the registry with makeRendererOptions, the image. The
+// renderer is kept between frames while the renderer name and options stay the same, so
+// its GL context, uploads and caches are reused; other options make a new one.
+#include <memory>
+#include <string>
+
+#include "core/Image.h"
+#include "core/TetMesh.h"
+#include "render/FrameStats.h"
+#include "render/Renderer.h"
+#include "render/Scene.h"
+#include "scene/ViewOptions.h"
+
+namespace ptvr::scene {
+
+struct Frame {
+  Scene scene;  // points at the mesh given to render()
+  RendererOptions rendererOptions;
+  ImageRGBA image;  // premultiplied RGBA, row 0 at the top
+  FrameStats stats;
+  // Wall-clock seconds of the whole call: the scene, the renderer when one is made (its
+  // GL context), and every phase of the frame; what `--stats` prints as "frame".
+  double seconds = 0;
+};
+
+class FrameRenderer {
+public:
+  // `progress`: a progress bar on stderr for long renders (RendererOptions::progress).
+  // Throws Error naming the option at fault, or the renderer's Error.
+  Frame render(const TetMesh& mesh, const ViewOptions& view, bool progress = false);
+
+private:
+  std::string name_;
+  RendererOptions options_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+}  // namespace ptvr::scene
