@@ -56,6 +56,19 @@ void readCells(const T* data, std::size_t cells, std::size_t vertices, std::vect
     }
 }
 
+// Before the origin is chosen from the bounds: an Inf would make the origin, not the
+// vertex, what TetMesh::validate names.
+template <class T>
+void checkFinitePoints(const T* xyz, std::size_t n) {
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(xyz[i])) {
+      std::ostringstream os;
+      os << "ptvr.Mesh: points: vertex " << i / 3 << " has a non-finite coordinate (" << xyz[i - i % 3] << ", "
+         << xyz[i - i % 3 + 1] << ", " << xyz[i - i % 3 + 2] << ")";
+      throw Error(os.str());
+    }
+}
+
 template <class T>
 void readValues(const T* data, std::size_t n, const std::string& name, std::vector<float>& out) {
   out.resize(n);
@@ -100,11 +113,13 @@ std::shared_ptr<TetMesh> meshFromArrays(const py::array& points, const py::array
   if (n == 0 || m == 0) throw Error("ptvr.Mesh: the mesh has " + std::to_string(n) + " points and " +
                                     std::to_string(m) + " tetrahedra; it needs at least one tetrahedron");
   if (n > std::size_t(UINT32_MAX)) throw Error("ptvr.Mesh: more than 2^32 - 1 points");
-  if (is<float>(points))
+  if (is<float>(points)) {
+    checkFinitePoints(static_cast<const float*>(points.data()), n);
     mesh->setWorldPositions(static_cast<const float*>(points.data()), n);
-  else if (is<double>(points))
+  } else if (is<double>(points)) {
+    checkFinitePoints(static_cast<const double*>(points.data()), n);
     mesh->setWorldPositions(static_cast<const double*>(points.data()), n);
-  else
+  } else
     throw Error("ptvr.Mesh: points has dtype " + dtypeText(points) + "; expected float32 or float64");
 
   if (is<std::int32_t>(tets))

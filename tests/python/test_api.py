@@ -53,7 +53,7 @@ def test_series_iterates_steps_and_updates_only_scalars(tmp_path):
     if not make_series:
         pytest.fail("PTVR_MAKE_SERIES is not set (run through ctest)")
     subprocess.run([make_series, str(POST), str(tmp_path / "run"), "--steps", "3"], check=True, capture_output=True)
-    pvd = next(tmp_path.glob("*.pvd"))
+    pvd = tmp_path / "run" / "run.pvd"
     steps = list((k.index, k.time, k.mesh.scalars().copy(), id(k.mesh)) for k in ptvr.series(pvd))
     assert [k[0] for k in steps] == [0, 1, 2]
     assert len({k[3] for k in steps}) == 1  # one mesh object, scalars replaced in place
@@ -65,10 +65,10 @@ def test_series_iterates_steps_and_updates_only_scalars(tmp_path):
 def test_bench_runs_a_scene_file(tmp_path):
     scenes = tmp_path / "scenes.json"
     scenes.write_text(json.dumps({"scenes": [{"name": "post", "mesh": str(POST), "size": [24, 24]}]}))
-    result = ptvr.bench(scenes, tmp_path / "out", modes="hapt/radix/exact/ppi/on", frames=2)
+    result = ptvr.bench(scenes, tmp_path / "out", modes="hapt/radix/interp=exact/integrate=ppi/cull=on", frames=2)
     assert (tmp_path / "out" / "results.csv").exists()
     assert result["scenes"][0]["name"] == "post"
-    assert [m["mode"] for m in result["scenes"][0]["modes"]][1:] == ["hapt/radix/exact/ppi/on"]
+    assert [m["mode"] for m in result["scenes"][0]["modes"]][1:] == ["hapt/radix/interp=exact/integrate=ppi/cull=on"]
 
 
 def test_repr_png_is_the_png_render_writes(ptvr_exe, tmp_path):

@@ -20,8 +20,9 @@ def test_meshio_mesh_equals_numpy_mesh(tmp_path):
     assert np.array_equal(ptvr.render(m, size=(48, 48), azimuth=20), expected)
     mesh = ptvr.as_mesh(m)
     assert mesh.array_names == ["s"] and mesh.n_cells == len(tets)
-    # Through a file meshio wrote and ptvr read: the same picture.
-    meshio.write(tmp_path / "g.vtu", m)
+    # Through a file meshio wrote (the tetrahedra alone: ptvr's readers refuse triangles)
+    # and ptvr read: the same picture.
+    meshio.write(tmp_path / "g.vtu", meshio.Mesh(points, [("tetra", tets)], point_data={"s": s}))
     assert np.array_equal(ptvr.render(ptvr.read(tmp_path / "g.vtu", array="s"), size=(48, 48), azimuth=20),
                           expected)
 
