@@ -2,7 +2,7 @@
 """Issue #20's targets: what a frame costs from Python against the CLI, and how often a
 NumPy mesh is copied on the way to the GPU.
 
-    build/release/ptvr_make_grid 55 /tmp/ptvr-kuhn55.vtu
+    build/release/ptvr_make_grid 55 /tmp/kuhn55.vtu
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_overhead.py [--runs 5]
 
 1. Cold frame, each side in fresh processes, alternated, medians:
@@ -27,7 +27,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "release", "ptvr")
-MESH = "/tmp/ptvr-kuhn55.vtu"
+MESH = "/tmp/kuhn55.vtu"
 VIEW = ["--size", "512,512", "--azimuth", "30", "--elevation", "25", "--array", "field"]
 KW = dict(size=(512, 512), azimuth=30, elevation=25, array="field")
 
