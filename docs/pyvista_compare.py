@@ -50,17 +50,24 @@ def main():
     pl.add_volume(grid, scalars="facies", cmap="viridis", opacity="linear", clim=(lo, hi), show_scalar_bar=False)
     pl.camera_position = "iso"
     pl.camera.zoom(1.2)
-    shot, pv_first, pv_next = timed(lambda: pl.screenshot(return_img=True))
+    cam = pv.Camera()  # the view both render first
+    cam.position, cam.focal_point, cam.up = pl.camera.position, pl.camera.focal_point, pl.camera.up
+    cam.view_angle = pl.camera.view_angle
+
+    def pyvista_frame():  # each call a new view, as in an orbit (an unchanged one is cached)
+        pl.render()
+        shot = pl.screenshot(return_img=True)
+        pl.camera.Azimuth(0.5)
+        return shot
+
+    shot, pv_first, pv_next = timed(pyvista_frame)
 
     t0 = time.perf_counter()
     mesh = ptvr.as_mesh(grid)
     convert_s = time.perf_counter() - t0
     tf = ptvr.from_colormap("viridis", opacity=None, scalar_range=(lo, hi))
-    cam = pv.Camera()
-    cam.position, cam.focal_point, cam.up = pl.camera.position, pl.camera.focal_point, pl.camera.up
-    cam.view_angle = pl.camera.view_angle
     # Each frame a new view (as an orbit would), so ptvr sorts every frame.
-    azimuth = iter(np.linspace(0, 0.5, 100))
+    azimuth = iter(np.arange(100) * 0.5)
     image, pt_first, pt_next = timed(lambda: ptvr.render(mesh, tf=tf, camera=cam, size=SIZE,
                                                          azimuth=next(azimuth)))
 

@@ -17,8 +17,21 @@ _MESHIO_NOT_VOLUMES = {"vertex", "line", "line3", "triangle", "triangle6", "quad
                        "polygon"}
 
 
+def _scalar_array(values):
+    """A 1-D point array as ptvr.Mesh takes it (float: as it is, a view), else None.
+    Integer labels (facies, material ids) are mapped as float32, as VTK maps them; that
+    conversion is a copy of its own before the one into ptvr.Mesh."""
+    values = np.asarray(values)
+    if values.ndim != 1:
+        return None
+    if values.dtype.kind == "f":
+        return values
+    if values.dtype.kind in "iub":
+        return values.astype(np.float32)
+    return None
+
+
 def _from_pyvista(grid):
-    notes = []
     if not hasattr(grid, "celltypes"):  # ImageData, StructuredGrid, ...: cells as an unstructured grid
         grid = grid.cast_to_unstructured_grid()
     if grid.n_cells == 0:
@@ -26,9 +39,7 @@ def _from_pyvista(grid):
     if not np.all(grid.celltypes == _VTK_TETRA):
         # PyVista's own triangulation (vtkDataSetTriangleFilter in its VTK, as ptvr's
         # readers split cells in theirs); ptvr does not link PyVista's VTK.
-        types = sorted(set(int(t) for t in np.unique(grid.celltypes)))
         grid = grid.triangulate()
-        notes.append(f"cells of VTK types {types} split into {grid.n_cells} tetrahedra by pyvista's triangulate()")
         if not np.all(grid.celltypes == _VTK_TETRA):
             raise Error("ptvr.as_mesh: the PyVista grid still has non-tetrahedral cells after triangulate() "
                         f"(VTK cell types {sorted(set(int(t) for t in np.unique(grid.celltypes)))})")
@@ -39,14 +50,11 @@ def _from_pyvista(grid):
     if active in names:  # the active scalars first: the default array, as PyVista maps it
         names.remove(active)
         names.insert(0, active)
-    for name in names:
-        values = grid.point_data[name]
-        if values.ndim == 1 and values.dtype.kind == "f":
+    for name in names:  # vector arrays (more than one component) are left out
+        values = _scalar_array(grid.point_data[name])
+        if values is not None:
             scalars[name] = values
-        elif values.ndim == 2 and values.dtype.kind == "f":
-            notes.append(f"point array '{name}' has {values.shape[1]} components: left out")
-    mesh = Mesh(np.asarray(grid.points), tets, scalars)
-    return mesh
+    return Mesh(np.asarray(grid.points), tets, scalars)
 
 
 def _from_meshio(m):
@@ -63,8 +71,7 @@ def _from_meshio(m):
     if not blocks:
         raise Error("ptvr.as_mesh: the meshio mesh has no tetra cells")
     tets = blocks[0] if len(blocks) == 1 else np.concatenate(blocks)
-    scalars = {name: v for name, v in m.point_data.items()
-               if np.asarray(v).ndim == 1 and np.asarray(v).dtype.kind == "f"}
+    scalars = {name: _scalar_array(v) for name, v in m.point_data.items() if _scalar_array(v) is not None}
     points = np.asarray(m.points)
     if points.ndim == 2 and points.shape[1] == 2:
         raise Error("ptvr.as_mesh: the meshio mesh has 2-D points; tetrahedra need x, y, z")
