@@ -41,6 +41,61 @@ print(json.dumps({"wall": t1 - t0, "frame": stats["frame_seconds"]}))
 """
 
 
+PY_COPIES = """
+import ctypes
+import numpy as np, ptvr
+
+class MallInfo2(ctypes.Structure):
+    _fields_ = [(n, ctypes.c_size_t) for n in ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks",
+                                               "fsmblks", "uordblks", "fordblks", "keepcost")]
+
+libc = ctypes.CDLL(None)
+libc.mallinfo2.restype = MallInfo2
+
+def heap():  # MiB of the C heap in use, every arena and mmap'd block (NumPy's and ptvr's)
+    m = libc.mallinfo2()
+    return (m.uordblks + m.hblkhd) / 1048576.0
+
+def peak():  # MiB: the process's peak resident set
+    f = dict(l.split(":", 1) for l in open("/proc/self/status"))
+    return int(f["VmHWM"].split()[0]) / 1024.0
+
+def kuhn(n, fdtype, idtype):  # the mesh ptvr_make_grid N writes: n^3 cubes, 6 tets each
+    g = np.linspace(0.0, 1.0, n + 1)
+    x, y, z = np.meshgrid(g, g, g, indexing="ij")
+    points = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1).astype(fdtype)
+    idx = np.arange((n + 1) ** 3).reshape(n + 1, n + 1, n + 1)
+    c = [idx[i:i + n, j:j + n, k:k + n].ravel() for i in (0, 1) for j in (0, 1) for k in (0, 1)]
+    paths = [(4, 6, 7), (4, 5, 7), (2, 6, 7), (2, 3, 7), (1, 5, 7), (1, 3, 7)]
+    tets = np.concatenate([np.stack([c[0], c[a], c[b], c[d]], axis=1) for a, b, d in paths]).astype(idtype)
+    s = (np.sin(6 * points[:, 0]) * np.cos(5 * points[:, 1]) + points[:, 2]).astype(fdtype)
+    return points, tets, s
+
+mib = 1 / 1048576.0
+meshes = []
+for fdtype, idtype in ((np.float32, np.int32), (np.float64, np.int64)):
+    points, tets, s = kuhn(55, fdtype, idtype)
+    given = (points.nbytes + tets.nbytes + s.nbytes) * mib
+    own = (len(points) * (12 + 4) + len(tets) * 16) * mib  # float offsets, uint32 x4, float
+    before = heap()
+    meshes.append(ptvr.Mesh(points, tets, {"field": s}))
+    print(f"ptvr.Mesh from {np.dtype(fdtype).name}/{np.dtype(idtype).name} arrays of {given:.1f} MiB "
+          f"({len(tets)} tets): heap +{heap() - before:.1f} MiB; the mesh's own copy is {own:.1f} MiB")
+import sys
+if sys.argv[1] == "file":  # the same frame of the mesh ptvr read itself, as `ptvr render` does
+    del meshes, points, tets, s
+    mesh = ptvr.read(sys.argv[2], array="field")
+else:
+    mesh = meshes[0]
+before, peak_before = heap(), peak()
+image, stats = ptvr.render(mesh, size=(512, 512), azimuth=30, elevation=25, stats=True)
+gpu = stats["counters"].get("gpu bytes", -1) * mib
+print(f"first render of the {sys.argv[1]} mesh: heap +{heap() - before:.1f} MiB kept, peak resident {peak_before:.1f} -> "
+      f"{peak():.1f} MiB; the renderer's GPU buffers ('gpu bytes') {gpu:.1f} MiB (llvmpipe keeps them in "
+      f"host memory; the GL context and its JIT are the rest)")
+"""
+
+
 def cli_cold():
     r = subprocess.run([EXE, "render", MESH, "-o", "/tmp/ptvr-overhead.exr", "--stats", *VIEW],
                        capture_output=True, text=True, check=True)
@@ -63,23 +118,16 @@ def rss():
     return fields
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--warm", type=int, default=5)
-    args = ap.parse_args()
-    if not os.path.exists(MESH):
-        subprocess.run([os.path.join(ROOT, "build", "release", "ptvr_make_grid"), "55", MESH], check=True)
-
+def frame_costs(runs, warm):
     # 1. cold frames, alternated
     cli, py, py_inner = [], [], []
-    for _ in range(args.runs):
+    for _ in range(runs):
         cli.append(cli_cold())
         p = python_cold()
         py.append(p["wall"])
         py_inner.append(p["frame"])
     c, p, pi = statistics.median(cli), statistics.median(py), statistics.median(py_inner)
-    print(f"cold frame, median of {args.runs} (s): CLI {c:.3f}   Python render() {p:.3f}   "
+    print(f"cold frame, median of {runs} (s): CLI {c:.3f}   Python render() {p:.3f}   "
           f"(its frame call {pi:.3f})   Python/CLI = {p / c:.3f}")
     print("  CLI runs:", " ".join(f"{x:.3f}" for x in cli))
     print("  Python runs:", " ".join(f"{x:.3f}" for x in py))
@@ -89,41 +137,36 @@ def main():
     mesh = ptvr.read(MESH, array="field")
     ptvr.render(mesh, **KW)
     walls, inner = [], []
-    for k in range(args.warm):
+    for k in range(warm):
         t0 = time.perf_counter()
         _, stats = ptvr.render(mesh, stats=True, **dict(KW, azimuth=30 + k + 1))
         walls.append(time.perf_counter() - t0)
         inner.append(stats["frame_seconds"])
     w, i = statistics.median(walls), statistics.median(inner)
     over = statistics.median([a - b for a, b in zip(walls, inner)])
-    print(f"warm frame, median of {args.warm} (s): render() {w:.4f}   frame call {i:.4f}   "
+    print(f"warm frame, median of {warm} (s): render() {w:.4f}   frame call {i:.4f}   "
           f"Python's own part {over * 1e3:.2f} ms ({over / i * 100:.2f}%)")
     del mesh
 
-    # 3. copies of a NumPy mesh
-    import numpy as np
-    import gc
-    gc.collect()
-    src = ptvr.read(MESH, array="field")
-    points = np.ascontiguousarray(src.points.astype(np.float32))
-    tets = np.ascontiguousarray(src.tets.astype(np.int32))
-    scalars = np.ascontiguousarray(src.scalars("field"))
-    del src
-    gc.collect()
-    mib = 1 / (1024.0 * 1024.0)
-    sizes = {"points": points.nbytes * mib, "tets": tets.nbytes * mib, "scalars": scalars.nbytes * mib}
-    total = sum(sizes.values())
-    r0 = rss()
-    mesh = ptvr.Mesh(points, tets, {"field": scalars})
-    r1 = rss()
-    ptvr.render(mesh, **KW)
-    r2 = rss()
-    print(f"NumPy arrays: {total:.1f} MiB (" + ", ".join(f"{k} {v:.1f}" for k, v in sizes.items()) + ")")
-    print(f"ptvr.Mesh(...): resident +{r1['VmRSS'] - r0['VmRSS']:.1f} MiB "
-          f"(the mesh's own copy: positions {len(points) * 12 * mib:.1f} + cells {len(tets) * 16 * mib:.1f} + "
-          f"scalars {len(scalars) * 4 * mib:.1f} = {(len(points) * 16 + len(tets) * 16) * mib:.1f} MiB)")
-    print(f"first render: resident +{r2['VmRSS'] - r1['VmRSS']:.1f} MiB, peak {r2['VmHWM']:.1f} MiB "
-          f"(on llvmpipe the GL buffers are host memory: the upload itself)")
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--warm", type=int, default=5)
+    ap.add_argument("--copies-only", action="store_true", help="only part 3")
+    args = ap.parse_args()
+    if not os.path.exists(MESH):
+        subprocess.run([os.path.join(ROOT, "build", "release", "ptvr_make_grid"), "55", MESH], check=True)
+
+    if not args.copies_only:
+        frame_costs(args.runs, args.warm)
+
+    # 3. copies of a NumPy mesh, in a fresh process (nothing read or rendered before)
+    for source in ("numpy", "file"):
+        r = subprocess.run([sys.executable, "-c", PY_COPIES, source, MESH], capture_output=True, text=True,
+                           check=True, env=dict(os.environ))
+        lines = r.stdout.strip().splitlines()
+        print("\n".join(lines if source == "numpy" else lines[-1:]))
 
 
 if __name__ == "__main__":
