@@ -9,7 +9,8 @@ bash tools/build.sh release
 # into the user's site-packages (which /usr/bin/python3 also reads).
 user=()
 if [ "$(id -u)" -ne 0 ]; then user=(--user); fi
-/usr/bin/python3 -m pip install -q --break-system-packages --root-user-action=ignore --no-build-isolation "${user[@]}" .
+CMAKE_CXX_COMPILER_LAUNCHER=$(command -v ccache || true) CMAKE_C_COMPILER_LAUNCHER=$(command -v ccache || true) \
+  /usr/bin/python3 -m pip install -q --break-system-packages --root-user-action=ignore --no-build-isolation "${user[@]}" .
 mkdir -p out
 ./build/release/ptvr render meshes/post.vtk -o out/post.png --elevation 35 --azimuth 20 --stats
 echo
