@@ -71,6 +71,22 @@ std::vector<BenchMode> allBenchModes(const RendererOptions& base) {
   return out;
 }
 
+BenchMode defaultMode(const RendererOptions& base) {
+  RendererOptions given = base;
+  given.sorter.clear();
+  given.params.clear();
+  const RendererChoice choice = RendererRegistry::instance().choose(given);
+  const auto& entry = RendererRegistry::instance().entry(choice.renderer);
+  for (BenchMode m : benchModes(choice.renderer, base)) {
+    bool isDefault = !entry.usesSorter() || m.options.sorter == entry.defaultSorter;
+    for (const auto& p : entry.params) isDefault = isDefault && m.options.params[p.key] == p.defaultValue;
+    if (!isDefault) continue;
+    m.name = "default=" + m.name;
+    return m;
+  }
+  throw Error("--modes default: renderer '" + choice.renderer + "' has no mode with its declared defaults");
+}
+
 bool matchesPattern(const std::string& name, const std::string& pattern) {
   const auto items = splitCommas(pattern);
   if (items.empty()) return true;
@@ -81,8 +97,10 @@ bool matchesPattern(const std::string& name, const std::string& pattern) {
 
 std::vector<BenchMode> selectModes(const std::string& pattern, const RendererOptions& base) {
   std::vector<BenchMode> out;
-  for (const auto& item : splitCommas(pattern))
+  for (const auto& item : splitCommas(pattern)) {
     if (item == "reference") out.push_back(benchModes("reference", base).front());
+    if (item == "default") out.push_back(defaultMode(base));
+  }
   const auto all = allBenchModes(base);
   for (const auto& m : all)
     if (matchesPattern(m.name, pattern)) out.push_back(m);
@@ -91,7 +109,7 @@ std::vector<BenchMode> selectModes(const std::string& pattern, const RendererOpt
     for (const auto& m : all) valid += "\n  " + m.name;
     throw Error("--modes: '" + pattern + "' matches no mode; modes:" +
                 (valid.empty() ? std::string(" (none registered besides reference)") : valid) +
-                "\n  reference (the reference itself, as a check)");
+                "\n  reference (the reference itself, as a check)\n  default (what a plain `ptvr render` draws with)");
   }
   return out;
 }

@@ -34,8 +34,15 @@ std::vector<BenchMode> allBenchModes(const RendererOptions& base = {});
 // name; "" or "*" matches all.
 bool matchesPattern(const std::string& name, const std::string& pattern);
 
+// The mode a plain `ptvr render` draws with (`--renderer auto`, every parameter at its
+// declared default), named "default=<its mode name>", e.g. "default=raycast/device=cpu/
+// max-opacity=0.999". The choice depends on the GL device, not on the scene: the same for
+// every scene of a run.
+BenchMode defaultMode(const RendererOptions& base = {});
+
 // allBenchModes() filtered by `pattern`; an item that is exactly "reference" adds the
-// reference itself as a mode (a sanity check: its error must be 0). Throws Error listing
+// reference itself as a mode (a sanity check: its error must be 0), and "default" adds
+// defaultMode(). Throws Error listing
 // the modes when a non-empty pattern matches nothing.
 std::vector<BenchMode> selectModes(const std::string& pattern, const RendererOptions& base = {});
 

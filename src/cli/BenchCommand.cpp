@@ -92,7 +92,8 @@ Run addBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--modes", o->modes,
                   "Comma-separated globs over mode names (e.g. 'hapt/radix/*'); 'reference' "
-                  "adds the reference itself as a check (default: all modes)");
+                  "adds the reference itself as a check, 'default' the mode a plain `ptvr render` "
+                  "draws with on this GL device (default: all modes)");
   cmd->add_option("--scenes", o->scenes, "Comma-separated globs over scene names (default: all)");
   cmd->add_option("--frames", o->frames,
                   "Frames per mode; the first is the warm-up (a playback scene plays its series once)")

@@ -205,6 +205,9 @@ Run addPlayCommand(CLI::App& app) {
         });
       });
 
+    scene::resolveRenderer(*view);
+    if (!view->rendererChoice.empty())
+      std::cerr << "ptvr play: renderer " << view->renderer << " (--renderer auto: " << view->rendererChoice << ")\n";
     RendererOptions ro = scene::makeRendererOptions(*view);
     auto renderer = RendererRegistry::instance().create(view->renderer, ro);
 

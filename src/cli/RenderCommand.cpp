@@ -104,11 +104,11 @@ Run addRenderCommand(CLI::App& app) {
     writeImage(image, *out, glm::vec3(background));
     const double writeSeconds = secondsSince(t1);
     if (view->stats) {
-      printStats(scene, view->renderer, stats, loadSeconds, frame.seconds, writeSeconds);
-      printViolations(scene, view->renderer, ro);
+      printStats(scene, frame.renderer, stats, loadSeconds, frame.seconds, writeSeconds);
+      printViolations(scene, frame.renderer, ro);
     }
     std::cerr << "ptvr render: wrote " << *out << " (" << scene.width << "x" << scene.height
-              << ", " << view->renderer << ")\n";
+              << ", " << frame.renderer << ")\n";
     return 0;
   };
 }

@@ -142,6 +142,9 @@ Run addViewCommand(CLI::App& app) {
     // --array names the array the view shows, except a series' --array GLOB, whose matches
     // are the steps.
     config.arrayGiven = !view->mesh.array.empty() && view->mesh.array.find_first_of("*?[") == std::string::npos;
+    scene::resolveRenderer(*view);
+    if (!view->rendererChoice.empty())
+      std::cerr << "ptvr view: renderer " << view->renderer << " (--renderer auto: " << view->rendererChoice << ")\n";
     config.renderer = view->renderer;
     config.rendererOptions = scene::makeRendererOptions(*view);
     config.background = glm::vec3(scene::parseBackground(view->background));

@@ -103,7 +103,7 @@ py::tuple render(const py::object& meshObject, const std::string& path, const py
       frame = renderer.render(*mesh, view);
     });
   }
-  py::dict stats = statsDict(frame, view.renderer);
+  py::dict stats = statsDict(frame, frame.renderer);
   return py::make_tuple(imageArray(std::move(frame.image)), stats);
 }
 

@@ -19,9 +19,11 @@ message(STATUS "ptvr: Python module for ${Python_EXECUTABLE} (${Python_VERSION})
 
 # A shared module links the static libraries: they must be position-independent. Only
 # the libraries get -fPIC (the executables keep their flags and their ccache entries).
+# Every library the module links, directly or through another (a renderer library new to
+# ptvr_builtin_renderers belongs here too, or the module fails to link).
 set(ptvr_python_libs ptvr_core ptvr_io ptvr_gl ptvr_image ptvr_culling ptvr_integration ptvr_sort
-  ptvr_sort_gl ptvr_render ptvr_stages ptvr_scene ptvr_reference ptvr_hapt ptvr_builtin_renderers
-  ptvr_play ptvr_bench)
+  ptvr_sort_gl ptvr_render ptvr_stages ptvr_scene ptvr_reference ptvr_hapt ptvr_raycast ptvr_bricks
+  ptvr_builtin_renderers ptvr_play ptvr_bench)
 foreach(lib IN LISTS ptvr_python_libs ITEMS ptvr_presets ptvr_shaders)
   if(TARGET ${lib})
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)

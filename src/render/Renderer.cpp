@@ -17,6 +17,14 @@ void RendererRegistry::add(const std::string& name, std::string description, Fac
       Entry{std::move(description), std::move(factory), std::move(defaultSorter), std::move(params)};
 }
 
+RendererChoice RendererRegistry::choose(const RendererOptions& options) const {
+  if (chooser_) return chooser_(options);
+  for (const char* preferred : {"hapt", "reference"})
+    if (entries_.count(preferred)) return {preferred, "the first registered of hapt, reference"};
+  if (entries_.empty()) throw Error("--renderer auto: no renderer is registered");
+  return {entries_.begin()->first, "the only kind registered"};
+}
+
 const RendererRegistry::Entry& RendererRegistry::entry(const std::string& name) const {
   auto it = entries_.find(name);
   if (it == entries_.end()) {

@@ -37,9 +37,19 @@ public:
   virtual ImageRGBA render(const Scene& scene, FrameStats& stats) = 0;
 };
 
+// `--renderer auto` (the default): the renderer a plain run draws with, chosen by the
+// chooser that registered the renderers (renderers/DefaultChoice.h) from the options given
+// and the GL device, with the reason `--stats` prints.
+inline constexpr const char* kAutoRenderer = "auto";
+struct RendererChoice {
+  std::string renderer;
+  std::string why;
+};
+
 class RendererRegistry {
 public:
   using Factory = std::function<std::unique_ptr<Renderer>(const RendererOptions&)>;
+  using Chooser = std::function<RendererChoice(const RendererOptions&)>;
   struct Entry {
     std::string description;
     Factory factory;
@@ -65,8 +75,15 @@ public:
   std::vector<std::string> names() const;
   const std::map<std::string, Entry>& entries() const { return entries_; }
 
+  // What `auto` stands for with these options. Without a chooser: the first of hapt,
+  // reference, or any registered renderer. Throws Error when the options given belong to
+  // renderers that cannot be one (e.g. two renderers' parameters).
+  void setChooser(Chooser chooser) { chooser_ = std::move(chooser); }
+  RendererChoice choose(const RendererOptions& options) const;
+
 private:
   std::map<std::string, Entry> entries_;
+  Chooser chooser_;
 };
 
 }  // namespace ptvr

@@ -4,9 +4,12 @@
 
 namespace ptvr::scene {
 
-Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& view, bool progress) {
+Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& given, bool progress) {
   const auto t0 = Clock::now();
+  ViewOptions view = given;
+  resolveRenderer(view);
   Frame frame;
+  frame.renderer = view.renderer;
   frame.scene = makeScene(mesh, view);
   frame.rendererOptions = makeRendererOptions(view);
   frame.rendererOptions.progress = progress;
@@ -17,6 +20,9 @@ Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& view, bool p
     options_ = frame.rendererOptions;
   }
   frame.image = renderer_->render(frame.scene, frame.stats);
+  if (!view.rendererChoice.empty())
+    frame.stats.notes.insert(frame.stats.notes.begin(), "renderer: " + view.renderer + " (--renderer auto: " +
+                                                            view.rendererChoice + ")");
   frame.seconds = secondsSince(t0);
   return frame;
 }

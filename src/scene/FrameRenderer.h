@@ -17,6 +17,7 @@
 namespace ptvr::scene {
 
 struct Frame {
+  std::string renderer;  // the renderer that drew it (`auto` resolved)
   Scene scene;  // points at the mesh given to render()
   RendererOptions rendererOptions;
   ImageRGBA image;  // premultiplied RGBA, row 0 at the top

@@ -75,7 +75,9 @@ std::vector<ViewOptionRow> viewOptionRows() {
   const std::string tfg = "Transfer function";
   const std::string isog = "Iso-surfaces";
   const std::string out = "Output";
-  std::string renderers;
+  std::string renderers =
+      "\n    auto: the fastest renderer that meets the accuracy bar on this GL device, from the "
+      "options given (--stats says which and why; the default)";
   for (const auto& [n, e] : RendererRegistry::instance().entries()) renderers += "\n    " + n + ": " + e.description;
   std::vector<std::string> sorterDefaults;
   for (const auto& [n, e] : RendererRegistry::instance().entries())

@@ -93,21 +93,28 @@ std::string lightText(const Light& l) {
 }
 
 // The renderer's options: --renderer, --sorter, each declared parameter, --backend,
-// --threads, where they differ from the defaults.
+// --threads, where they differ from the defaults. A named renderer is always written
+// (`auto` may choose another on another machine); under `auto` every option given is
+// written, even at a renderer's default, since it steers the choice.
 std::string rendererText(const ViewArgs& v) {
-  const auto& entries = RendererRegistry::instance().entries();
-  const auto it = entries.find(v.renderer);
-  if (it == entries.end()) throw Error("formatViewArgs: unknown renderer '" + v.renderer + "'");
-  const RendererRegistry::Entry& entry = it->second;
   const RendererOptions& ro = v.rendererOptions;
   std::string s;
-  if (v.renderer != defaultRenderer()) s += " --renderer " + shellQuote(v.renderer);
-  if (entry.usesSorter() && !ro.sorter.empty() && ro.sorter != entry.defaultSorter)
-    s += " --sorter " + shellQuote(ro.sorter);
-  // Parameters another renderer declares were set for that one; this one ignores them.
-  for (const RendererParam& p : entry.params)
-    if (const auto value = ro.params.find(p.key); value != ro.params.end() && value->second != p.defaultValue)
-      s += " --" + p.key + " " + shellQuote(value->second);
+  if (v.renderer == kAutoRenderer) {
+    if (!ro.sorter.empty()) s += " --sorter " + shellQuote(ro.sorter);
+    for (const auto& [key, value] : ro.params) s += " --" + key + " " + shellQuote(value);
+  } else {
+    const auto& entries = RendererRegistry::instance().entries();
+    const auto it = entries.find(v.renderer);
+    if (it == entries.end()) throw Error("formatViewArgs: unknown renderer '" + v.renderer + "'");
+    const RendererRegistry::Entry& entry = it->second;
+    s += " --renderer " + shellQuote(v.renderer);
+    if (entry.usesSorter() && !ro.sorter.empty() && ro.sorter != entry.defaultSorter)
+      s += " --sorter " + shellQuote(ro.sorter);
+    // Parameters another renderer declares were set for that one; this one ignores them.
+    for (const RendererParam& p : entry.params)
+      if (const auto value = ro.params.find(p.key); value != ro.params.end() && value->second != p.defaultValue)
+        s += " --" + p.key + " " + shellQuote(value->second);
+  }
   if (ro.backend != RendererOptions{}.backend) s += " --backend " + shellQuote(ro.backend);
   if (ro.threads != 0) s += " --threads " + std::to_string(ro.threads);
   return s;

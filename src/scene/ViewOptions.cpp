@@ -9,12 +9,13 @@
 
 namespace ptvr::scene {
 
-std::string defaultRenderer() {
-  const auto names = RendererRegistry::instance().names();
-  for (const char* preferred : {"hapt", "reference"})
-    for (const auto& n : names)
-      if (n == preferred) return n;
-  return names.empty() ? std::string() : names.front();
+std::string defaultRenderer() { return kAutoRenderer; }
+
+void resolveRenderer(ViewOptions& view) {
+  if (view.renderer != kAutoRenderer) return;
+  const RendererChoice choice = RendererRegistry::instance().choose(makeRendererOptions(view));
+  view.renderer = choice.renderer;
+  view.rendererChoice = choice.why;
 }
 
 RendererOptions makeRendererOptions(const ViewOptions& view) {

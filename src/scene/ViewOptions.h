@@ -56,7 +56,9 @@ struct ViewOptions {
   TfOptions tf;
   IsoOptions iso;
   std::string size = "512,512";
-  std::string renderer;  // filled with the default in addViewOptions
+  std::string renderer;  // filled with the default (`auto`) in addViewOptions
+  // Why `auto` became `renderer` (resolveRenderer); empty when a renderer was named.
+  std::string rendererChoice;
   RendererOptions rendererOptions;
   // Renderer parameters given (`--interp exact`: "interp" -> "exact"), only those given;
   // the keys are those the renderers declare (render/RendererParams.h).
@@ -83,6 +85,12 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view);
 // RendererOptions::params (only those given: the renderer's defaults stand otherwise).
 RendererOptions makeRendererOptions(const ViewOptions& view);
 
+// `auto` (render/Renderer.h: kAutoRenderer): a plain run lets the registry's chooser pick.
 std::string defaultRenderer();
+
+// When view.renderer is `auto`: the chosen renderer in its place and the reason in
+// view.rendererChoice. Front ends call it once, before anything looks the renderer up
+// (FrameRenderer does it for render and Python). Throws the chooser's Error.
+void resolveRenderer(ViewOptions& view);
 
 }  // namespace ptvr::scene

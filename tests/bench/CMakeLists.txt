@@ -4,6 +4,10 @@ ptvr_add_test(ptvr_bench_test LABELS cpu
   SOURCES SceneFileTest.cpp ReferenceCacheTest.cpp StatisticsTest.cpp ModesTest.cpp
     BenchRunTest.cpp
   LIBS ptvr_bench ptvr_builtin_renderers ptvr_reference ptvr_io ptvr_image ptvr_render ptvr_sort ptvr_sort_gl)
+# What `--renderer auto` chooses (renderers/DefaultChoice.h) and `--modes default`: it
+# probes this machine's GL device (label gl).
+ptvr_add_test(ptvr_default_choice_test LABELS gl SOURCES DefaultChoiceTest.cpp
+  LIBS ptvr_bench ptvr_builtin_renderers ptvr_render)
 
 # tools/plot_bench.py on a hand-written results.json (a failed mode, an exact mode, a
 # dominated one): the script must run and write the PNG. Only where a Python with

@@ -88,6 +88,13 @@ add_test(NAME cli.render.stats COMMAND ptvr render meshes/post.vtk --size 64,48 
   --stats -o ${PTVR_TEST_OUTPUT}/stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.render.stats PROPERTIES LABELS gl
   PASS_REGULAR_EXPRESSION "draw .* ms.*visibility violations \\(mpvonc\\): 0 interior faces")
+# A plain render (--renderer auto) says which renderer drew and why, and names it when done.
+add_test(NAME cli.render.auto_says_why COMMAND ptvr render meshes/post.vtk --size 64,48 --stats
+  -o ${PTVR_TEST_OUTPUT}/auto.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.auto_says_why PROPERTIES LABELS gl
+  PASS_REGULAR_EXPRESSION "frame: renderer (raycast|hapt),.*note: renderer: (raycast|hapt) \\(--renderer auto: GL is [^\n]+\\).*wrote [^\n]+ \\(64x48, (raycast|hapt)\\)")
+ptvr_cli_error(auto_two_renderers "--renderer auto: --max-opacity is raycast's, but --interp is hapt's"
+  render meshes/post.vtk --interp exact --max-opacity 1 -o ${PTVR_TEST_OUTPUT}/x.png)
 
 # --- bad input (issue 7): hostile files generated at configure time into the build
 # tree; each is a clear error (exit 1) naming the file and the line, cell or vertex.

@@ -145,11 +145,17 @@ TEST(ViewArgsTest, WritesWhatDiffersFromTheDefaults) {
                              "--volume", "--renderer", "--sorter", "--cull", "--background"})
     EXPECT_EQ(plain.find(absent), std::string::npos) << absent << " in " << plain;
 
-  // A renderer parameter at its declared default is left out; another value is written.
-  const std::string defaults = formatViewArgs(parse(mesh, "--cull on --interp exact").args);
-  EXPECT_EQ(defaults, plain);
-  const std::string off = formatViewArgs(parse(mesh, "--cull off").args);
+  // A named renderer's parameter at its declared default is left out; another value is
+  // written. Under `auto` (no --renderer) an option given is written even at a default,
+  // since it steers the choice (--cull is hapt's).
+  const std::string hapt = formatViewArgs(parse(mesh, "--renderer hapt").args);
+  EXPECT_NE(hapt.find(" --renderer hapt"), std::string::npos) << hapt;
+  EXPECT_EQ(formatViewArgs(parse(mesh, "--renderer hapt --cull on --interp exact").args), hapt);
+  const std::string off = formatViewArgs(parse(mesh, "--renderer hapt --cull off").args);
   EXPECT_NE(off.find(" --cull off"), std::string::npos) << off;
+  const std::string steered = formatViewArgs(parse(mesh, "--cull on").args);
+  EXPECT_NE(steered.find(" --cull on"), std::string::npos) << steered;
+  EXPECT_EQ(steered.find("--renderer"), std::string::npos) << steered;
   // A parameter the renderer does not declare (set for another one) is not written.
   EXPECT_EQ(formatViewArgs(parse(mesh, "--renderer reference").args).find("--cull"), std::string::npos);
 

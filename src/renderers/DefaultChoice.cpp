@@ -1,0 +1,91 @@
+#include "renderers/DefaultChoice.h"
+
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "core/Error.h"
+#include "core/JoinNames.h"
+#include "gl/Context.h"
+
+namespace ptvr {
+
+std::string probeGlRenderer(const std::string& backend) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> probed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = probed.find(backend); it != probed.end()) return it->second;
+  std::string renderer;
+  try {
+    renderer = createHeadlessContext(backend)->info().renderer;
+  } catch (const Error&) {
+    // No usable GL here: the CPU renderers still work, and the choice says so.
+  }
+  return probed[backend] = renderer;
+}
+
+bool isSoftwareRasterizer(const std::string& glRenderer) {
+  for (const char* name : {"llvmpipe", "softpipe", "swrast"})
+    if (glRenderer.find(name) != std::string::npos) return true;
+  return false;
+}
+
+namespace {
+
+// The renderers (other than the reference) that take `key`: a sorter, or a parameter.
+std::set<std::string> takers(const std::string& key) {
+  std::set<std::string> out;
+  for (const auto& [name, entry] : RendererRegistry::instance().entries()) {
+    if (name == "reference") continue;
+    if (key == "sorter" ? entry.usesSorter() : findParam(entry.params, key) != nullptr) out.insert(name);
+  }
+  return out;
+}
+
+}  // namespace
+
+RendererChoice chooseDefaultRenderer(const RendererOptions& options) {
+  // An explicit option that only some renderers take narrows the choice to them.
+  std::vector<std::string> keys;
+  if (!options.sorter.empty()) keys.push_back("sorter");
+  for (const auto& [key, value] : options.params) keys.push_back(key);
+  std::set<std::string> allowed;
+  std::string because;
+  for (const auto& key : keys) {
+    const std::set<std::string> t = takers(key);
+    if (t.empty()) continue;  // nobody takes it: create() names the option and the valid ones
+    if (because.empty()) {
+      allowed = t;
+    } else {
+      std::set<std::string> both;
+      for (const auto& n : t)
+        if (allowed.count(n)) both.insert(n);
+      if (both.empty())
+        throw Error("--renderer auto: --" + key + " is " + joinNames(std::vector<std::string>(t.begin(), t.end())) +
+                    "'s, but " + because + "; name the renderer with --renderer");
+      allowed = both;
+    }
+    because = (because.empty() ? "" : because + ", ") + "--" + key + " is " +
+              joinNames(std::vector<std::string>(allowed.begin(), allowed.end())) + "'s";
+  }
+  if (allowed.size() == 1) return {*allowed.begin(), because};
+  auto may = [&](const char* name) {
+    return RendererRegistry::instance().entries().count(name) && (allowed.empty() || allowed.count(name));
+  };
+
+  const std::string gl = options.backend == "osmesa" ? std::string("OSMesa") : probeGlRenderer(options.backend);
+  const bool software = options.backend == "osmesa" || gl.empty() || isSoftwareRasterizer(gl);
+  const std::string device = gl.empty() ? "no GL device could be opened (" + options.backend + ")"
+                                        : "GL is " + gl;
+  if (software && may("raycast"))
+    return {"raycast", device + ", a software rasterizer: raycast's CPU walk is the fastest exact renderer "
+                                "there (bench/README.md, \"The default renderer\")"};
+  if (may("hapt"))
+    return {"hapt", device + (software ? "" : ": a GPU, which hapt draws on (raycast runs on the CPU only)")};
+  if (may("raycast")) return {"raycast", device};
+  const auto names = RendererRegistry::instance().names();
+  if (names.empty()) throw Error("--renderer auto: no renderer is registered");
+  return {names.front(), "neither hapt nor raycast is registered"};
+}
+
+}  // namespace ptvr
