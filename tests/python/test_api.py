@@ -65,10 +65,10 @@ def test_series_iterates_steps_and_updates_only_scalars(tmp_path):
 def test_bench_runs_a_scene_file(tmp_path):
     scenes = tmp_path / "scenes.json"
     scenes.write_text(json.dumps({"scenes": [{"name": "post", "mesh": str(POST), "size": [24, 24]}]}))
-    result = ptvr.bench(scenes, tmp_path / "out", modes="hapt/radix/interp=exact/integrate=ppi/cull=on", frames=2)
+    result = ptvr.bench(scenes, tmp_path / "out", modes="hapt/radix/interp=exact/integrate=ppi/cull=on/projection=gs", frames=2)
     assert (tmp_path / "out" / "results.csv").exists()
     assert result["scenes"][0]["name"] == "post"
-    assert [m["mode"] for m in result["scenes"][0]["modes"]][1:] == ["hapt/radix/interp=exact/integrate=ppi/cull=on"]
+    assert [m["mode"] for m in result["scenes"][0]["modes"]][1:] == ["hapt/radix/interp=exact/integrate=ppi/cull=on/projection=gs"]
 
 
 def test_repr_png_is_the_png_render_writes(ptvr_exe, tmp_path):

@@ -72,9 +72,12 @@ def test_image_layout_row_zero_is_top():
 
 
 def test_stats_and_options_come_from_the_declarations():
-    image, stats = ptvr.render(POST, size=(32, 32), stats=True)
+    image, stats = ptvr.render(POST, size=(32, 32), stats=True, renderer="hapt")
     assert image.shape == (32, 32, 4)
     assert "draw" in stats["phases"] and stats["camera"].startswith("--camera-position")
+    # Without a renderer, `auto` chooses one and says which.
+    _, chosen = ptvr.render(POST, size=(32, 32), stats=True)
+    assert chosen["renderer"] in ptvr.renderers()
     opts = ptvr.options()
     for key in ("azimuth", "unit_distance", "scalar_range", "camera_position", "time_step"):
         assert key in opts

@@ -67,7 +67,8 @@ screenshot ${params_shot}
 camera-out
 quit
 ")
-ptvr_run_view("renderer parameters" 120 "${MESH}" --size 240,200 --script "${script}")
+# hapt named: the parameters are hapt's (under `auto` the viewer may run raycast).
+ptvr_run_view("renderer parameters" 120 "${MESH}" --renderer hapt --size 240,200 --script "${script}")
 foreach(expected "--cull off" "--integrate table" "--unit-distance ")
   if(NOT out MATCHES "${expected}")
     message(FATAL_ERROR "camera-out did not print ${expected}")
