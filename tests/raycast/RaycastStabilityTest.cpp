@@ -90,32 +90,9 @@ TEST(RaycastStabilityTest, DegenerateCellsMatchReference) {
 }
 
 TEST(RaycastStabilityTest, NearPlaneAndCameraOnFacePlane) {
-  TetMesh mesh = ptvr::testing::kuhnGrid(3, 3, 3, 1.0 / 3);
-  for (auto& v : mesh.arrays[0].values) v = 0;
+  const TetMesh mesh = stability::faceGrid();
   const Scene base = makeScene(mesh, {30, 20, false}, constantTf(2.0));
-  std::vector<std::pair<std::string, Camera>> cases;
-  Camera c = base.camera;
-  c.nearClip = c.distance();  // the near plane through the mesh centre
-  cases.push_back({"nearPlaneThroughCentre", c});
-  Camera inside = base.camera;
-  inside.position = V(0.5, 0.45, 0.4);
-  inside.focalPoint = V(0.5, 0.5, 0.0);
-  inside.viewUp = V(0, 1, 0);
-  inside.viewAngle = 90;
-  inside.nearClip = 1e-3;
-  inside.farClip = 10;
-  inside.elevatedUp.reset();
-  cases.push_back({"eyeInsideMesh", inside});
-  Camera onFace = inside;
-  onFace.position = V(3.0, 2.0, 1.0 / 3);  // in the plane z = 1/3 of many internal faces
-  onFace.focalPoint = V(0.5, 0.5, 1.0 / 3);
-  onFace.viewAngle = 30;
-  onFace.nearClip = 0.1;
-  cases.push_back({"cameraOnInternalFacePlane", onFace});
-  Camera onBoundary = onFace;
-  onBoundary.position.z = onBoundary.focalPoint.z = 0.0;
-  cases.push_back({"cameraOnBoundaryFacePlane", onBoundary});
-  for (const auto& [name, camera] : cases) {
+  for (const auto& [name, camera] : stability::awkwardCameras(base.camera)) {
     Scene s = base;
     s.camera = camera;
     EXPECT_TRUE(agree("camera-" + name, raycast(s), reference(s), kMax, kMean));

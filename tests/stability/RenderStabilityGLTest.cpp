@@ -110,38 +110,8 @@ TEST_P(RenderStabilityGLTest, DegenerateCellsMatchReference) {
 
 // --- cells crossing the near plane; the camera on a face plane -----------------------
 TEST_P(RenderStabilityGLTest, NearPlaneAndCameraOnFacePlane) {
-  const TetMesh grid = ptvr::testing::kuhnGrid(3, 3, 3, 1.0 / 3);
-  TetMesh mesh = grid;
-  for (auto& v : mesh.arrays[0].values) v = 0;
-  struct Case {
-    const char* name;
-    Camera camera;
-  };
-  std::vector<Case> cases;
-  {
-    Scene s = makeScene(mesh, {30, 20, false}, constantTf(2.0));
-    Camera c = s.camera;
-    c.nearClip = c.distance();  // the near plane through the mesh centre
-    cases.push_back({"nearPlaneThroughCentre", c});
-    Camera inside = s.camera;
-    inside.position = V(0.5, 0.45, 0.4);  // the eye inside the mesh
-    inside.focalPoint = V(0.5, 0.5, 0.0);
-    inside.viewUp = V(0, 1, 0);
-    inside.viewAngle = 90;
-    inside.nearClip = 1e-3;
-    inside.farClip = 10;
-    inside.elevatedUp.reset();
-    cases.push_back({"eyeInsideMesh", inside});
-    Camera onFace = inside;
-    onFace.position = V(3.0, 2.0, 1.0 / 3);  // in the plane z = 1/3 of many internal faces
-    onFace.focalPoint = V(0.5, 0.5, 1.0 / 3);
-    onFace.viewAngle = 30;
-    onFace.nearClip = 0.1;
-    cases.push_back({"cameraOnInternalFacePlane", onFace});
-    Camera onBoundary = onFace;
-    onBoundary.position.z = onBoundary.focalPoint.z = 0.0;  // on the boundary plane z = 0
-    cases.push_back({"cameraOnBoundaryFacePlane", onBoundary});
-  }
+  const TetMesh mesh = faceGrid();
+  const std::vector<CameraCase> cases = awkwardCameras(makeScene(mesh, {30, 20, false}, constantTf(2.0)).camera);
   for (auto& c : cases) {
     Scene s = makeScene(mesh, {}, constantTf(2.0));
     s.camera = c.camera;
@@ -150,7 +120,7 @@ TEST_P(RenderStabilityGLTest, NearPlaneAndCameraOnFacePlane) {
       const ImageRGBA img = hapt(s, interp);
       const ImageDiff d = compareImages(img, ref);
       std::printf("RENDER camera %-28s %-5s | vs reference max %.2e mean %.2e | nonfinite %d/%d\n",
-                  c.name, interpName(interp), d.maxAbs, meanAbs(img, ref), nonFinitePixels(img),
+                  c.name.c_str(), interpName(interp), d.maxAbs, meanAbs(img, ref), nonFinitePixels(img),
                   nonFinitePixels(ref));
       // all perspective: HAPT mode gets the perspective bounds (see above), except with the
       // eye inside the mesh at a 90° view angle: there cells right in front of the eye

@@ -15,6 +15,7 @@
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
 #include "render/Scene.h"
+#include "sort/testing/SyntheticMeshes.h"
 
 namespace ptvr::stability {
 
@@ -130,6 +131,49 @@ inline std::vector<DegenerateCase> degenerateCases() {
   cases.push_back({"edgeOnOrtho", withT0({}), {90, 0, true}});    // face y = 0 edge-on, from +x
   cases.push_back({"edgeOnPerspective", withT0({}), {90, 0, false}});
   cases.push_back({"edgeAlongView", withT0({}), {0, 90, true}});  // from +y: edge (0,0,0)-(0,1,0) a point
+  return cases;
+}
+
+// --- cells crossing the near plane; the camera on a face plane -------------------------
+// The Kuhn grid 3x3x3 of side 1 these cameras look at (all values 0: the image is the
+// cells' thickness alone).
+inline TetMesh faceGrid() {
+  TetMesh mesh = ptvr::testing::kuhnGrid(3, 3, 3, 1.0 / 3);
+  for (auto& v : mesh.arrays[0].values) v = 0;
+  return mesh;
+}
+
+struct CameraCase {
+  std::string name;
+  Camera camera;
+};
+
+// From `base` (makeScene's camera on faceGrid()): the near plane through the mesh centre,
+// the eye inside the mesh, the eye in the plane of many internal faces, and in a boundary
+// face's plane.
+inline std::vector<CameraCase> awkwardCameras(const Camera& base) {
+  std::vector<CameraCase> cases;
+  Camera c = base;
+  c.nearClip = c.distance();  // the near plane through the mesh centre
+  cases.push_back({"nearPlaneThroughCentre", c});
+  Camera inside = base;
+  inside.position = V(0.5, 0.45, 0.4);  // the eye inside the mesh
+  inside.focalPoint = V(0.5, 0.5, 0.0);
+  inside.viewUp = V(0, 1, 0);
+  inside.viewAngle = 90;
+  inside.nearClip = 1e-3;
+  inside.farClip = 10;
+  inside.elevatedUp.reset();
+  cases.push_back({"eyeInsideMesh", inside});
+  Camera onFace = inside;
+  onFace.position = V(3.0, 2.0, 1.0 / 3);  // in the plane z = 1/3 of many internal faces
+  onFace.focalPoint = V(0.5, 0.5, 1.0 / 3);
+  onFace.viewAngle = 30;
+  onFace.nearClip = 0.1;
+  cases.push_back({"cameraOnInternalFacePlane", onFace});
+  Camera onBoundary = onFace;
+  onBoundary.position.z = onBoundary.focalPoint.z = 0.0;  // on the boundary plane z = 0
+  cases.push_back({"cameraOnBoundaryFacePlane", onBoundary});
   return cases;
 }
 
