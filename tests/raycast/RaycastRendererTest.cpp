@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "../reference/TestMeshes.h"
+#include "../reference/TestScenes.h"
 #include "core/Error.h"
 #include "raycast/RaycastParams.h"
 #include "reference/ReferenceRenderer.h"
@@ -23,30 +24,10 @@
 namespace ptvr {
 namespace {
 
+using reference::test::constantTf;
 using reference::test::cubeGridMesh;
-
-TransferFunction peakTf() {
-  return TransferFunction({{0.0, {0, 0, 1}, 0.1},
-                           {0.3, {0, 1, 0}, 0.3},
-                           {0.45, {1, 1, 0}, 2.0},
-                           {0.55, {1, 0, 0}, 0.0},
-                           {0.8, {0.5, 0.5, 0.5}, 0.9},
-                           {1.0, {1, 1, 1}, 0.4}});
-}
-
-TransferFunction constantTf(double opacity, double unit = 1.0) {
-  return TransferFunction({{0.0, {0.2, 0.6, 0.9}, opacity}, {1.0, {0.2, 0.6, 0.9}, opacity}}, unit);
-}
-
-Scene sceneFor(const TetMesh& mesh, const TransferFunction& tf, int w, int h) {
-  Scene s;
-  s.mesh = &mesh;
-  s.tf = tf;
-  s.width = w;
-  s.height = h;
-  s.camera = Camera::reset(mesh.bounds());
-  return s;
-}
+using reference::test::peakTf;
+using reference::test::sceneFor;
 
 double counterOf(const FrameStats& stats, const char* name) {
   for (const auto& [n, v] : stats.counters)

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "TestMeshes.h"
+#include "TestScenes.h"
 #include "core/Error.h"
 #include "reference/TetRayCaster.h"
 #include "render/Counters.h"
@@ -25,27 +26,15 @@ using reference::test::boxPlanes;
 using reference::test::clipRay;
 using reference::test::cubeGridMesh;
 using reference::test::HalfSpace;
-
-const glm::dvec3 kColour(0.2, 0.6, 0.9);
+using reference::test::constantTf;
+using reference::test::kColour;
+using reference::test::peakTf;
+using reference::test::sceneFor;
 
 std::string formatError(double e) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", e);
   return buf;
-}
-
-TransferFunction constantTf(double opacity, double unit) {
-  return TransferFunction({{0.0, kColour, opacity}, {1.0, kColour, opacity}}, unit);
-}
-
-Scene sceneFor(const TetMesh& mesh, const TransferFunction& tf, int w, int h) {
-  Scene s;
-  s.mesh = &mesh;
-  s.tf = tf;
-  s.width = w;
-  s.height = h;
-  s.camera = Camera::reset(mesh.bounds());
-  return s;
 }
 
 ImageRGBA renderReference(const Scene& s, FrameStats* statsOut = nullptr) {
@@ -286,15 +275,6 @@ double maxBruteError(const Scene& s, const ImageRGBA& img, double h) {
     }
   ::testing::Test::RecordProperty("max_abs_error_vs_brute_force", formatError(worst));
   return worst;
-}
-
-TransferFunction peakTf() {
-  return TransferFunction({{0.0, {0, 0, 1}, 0.1},
-                           {0.3, {0, 1, 0}, 0.3},
-                           {0.45, {1, 1, 0}, 2.0},
-                           {0.55, {1, 0, 0}, 0.0},
-                           {0.8, {0.5, 0.5, 0.5}, 0.9},
-                           {1.0, {1, 1, 1}, 0.4}});
 }
 
 TEST(ReferenceRendererTest, SlabWithBreakpointsMatchesBruteForce) {
