@@ -42,11 +42,16 @@ void printRow(std::ostream& os, const ModeResult& r) {
   const double drawnCells = counter(r.counters, counter::kCellsDrawn);
   char drawn[32] = "-";
   if (drawnCells >= 0) std::snprintf(drawn, sizeof drawn, "%.0f", drawnCells);
-  std::snprintf(buf, sizeof buf,
-                "  %-42s %10.1f %9.1f %9.1f %10.1f %10.3g %7.1f %9.3g %7.2f%% %8s %9s %8.0f\n",
-                name.c_str(), r.total.median * 1e3, r.total.min * 1e3, r.total.max * 1e3,
-                r.warmupSeconds * 1e3, r.error.rmse, r.error.psnr, r.error.maxAbs,
-                100 * r.error.fractionOver1_255, viol, drawn, r.peakRssMiB);
+  // The error columns: measured against the reference, or "-" where none was (--timing-only).
+  char errors[64];
+  if (r.hasError || r.isReference)
+    std::snprintf(errors, sizeof errors, "%10.3g %7.1f %9.3g %7.2f%%", r.error.rmse, r.error.psnr, r.error.maxAbs,
+                  100 * r.error.fractionOver1_255);
+  else
+    std::snprintf(errors, sizeof errors, "%10s %7s %9s %8s", "-", "-", "-", "-");
+  std::snprintf(buf, sizeof buf, "  %-42s %10.1f %9.1f %9.1f %10.1f %s %8s %9s %8.0f\n", name.c_str(),
+                r.total.median * 1e3, r.total.min * 1e3, r.total.max * 1e3, r.warmupSeconds * 1e3, errors, viol,
+                drawn, r.peakRssMiB);
   os << buf;
   // Ray casters (raycast) say how their rays walked: no sort, so these stand where the
   // violations stand for the projected renderers.
