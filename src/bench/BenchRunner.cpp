@@ -382,8 +382,10 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       continue;
     }
     std::vector<BenchMode> modes;
+    // A scene's own `modes` narrows what it measures, except the default mode
+    // (`--modes default`): what a plain render of every scene draws with.
     for (const auto& m : allModes)
-      if (matchesPattern(m.name, bs.modes)) modes.push_back(m);
+      if (isDefaultMode(m.name) || matchesPattern(m.name, bs.modes)) modes.push_back(m);
     if (modes.empty() && !allModes.empty()) {
       progress << "bench: warning: " << tag << " skipped: no selected mode matches its modes '"
                << bs.modes << "'\n";

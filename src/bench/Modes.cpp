@@ -81,7 +81,7 @@ BenchMode defaultMode(const RendererOptions& base) {
     bool isDefault = !entry.usesSorter() || m.options.sorter == entry.defaultSorter;
     for (const auto& p : entry.params) isDefault = isDefault && m.options.params[p.key] == p.defaultValue;
     if (!isDefault) continue;
-    m.name = "default=" + m.name;
+    m.name = kDefaultModePrefix + m.name;
     return m;
   }
   throw Error("--modes default: renderer '" + choice.renderer + "' has no mode with its declared defaults");

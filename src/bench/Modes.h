@@ -39,6 +39,9 @@ bool matchesPattern(const std::string& name, const std::string& pattern);
 // max-opacity=0.999". The choice depends on the GL device, not on the scene: the same for
 // every scene of a run.
 BenchMode defaultMode(const RendererOptions& base = {});
+inline constexpr const char* kDefaultModePrefix = "default=";
+// Whether `name` is defaultMode()'s: every scene measures it, whatever its own `modes`.
+inline bool isDefaultMode(const std::string& name) { return name.rfind(kDefaultModePrefix, 0) == 0; }
 
 // allBenchModes() filtered by `pattern`; an item that is exactly "reference" adds the
 // reference itself as a mode (a sanity check: its error must be 0), and "default" adds

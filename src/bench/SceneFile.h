@@ -20,7 +20,8 @@
 //        or [x,y,z], "material": [ambient, diffuse, specular, shininess] or an object
 //        with those keys}), volume (--volume: true, or false for the iso-surfaces alone).
 // Bench-only keys:
-//   modes: comma-separated globs; this scene runs only the selected modes that match;
+//   modes: comma-separated globs; this scene runs only the selected modes that match
+//          (and the default mode, bench/Modes.h, when selected);
 //   series (instead of mesh): a time series, anything io/Series.h Series::open accepts
 //        (a .pvd, a printf pattern run_%04d.vtu, a numbered file, or one file with
 //        "array" a glob over its arrays). The scene is then a playback scenario: every

@@ -5,7 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bench/BenchRunner.h"
 #include "bench/Modes.h"
+#include "bench/SceneFile.h"
 #include "core/Error.h"
 #include "renderers/Builtin.h"
 #include "../common/ErrorChecks.h"
@@ -71,6 +77,32 @@ TEST(DefaultChoiceTest, BenchDefaultModeIsTheChoiceAtItsDeclaredDefaults) {
   const auto selected = bench::selectModes("default");
   ASSERT_EQ(selected.size(), 1u);
   EXPECT_EQ(selected[0].name, m.name);
+}
+
+// A scene whose own `modes` names only hapt still measures the default mode: what a
+// plain render of that scene draws with, within the accuracy bar of the reference.
+TEST(DefaultChoiceTest, EverySceneMeasuresTheDefaultMode) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PTVR_TEST_OUTPUT) / "bench-default";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sceneFile = dir / "scenes.json";
+  std::ofstream(sceneFile) << R"({"defaults": {"size": [32, 24]}, "scenes": [
+      {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "azimuth": 30,
+       "modes": "hapt/*"}]})";
+  bench::BenchConfig config;
+  config.frames = 2;
+  config.outDir = (dir / "out").string();
+  std::ostringstream table, progress;
+  const auto report = bench::runBench(bench::readSceneFile(sceneFile.string(), dir.string()),
+                                      bench::selectModes("default"), config, table, progress);
+  ASSERT_EQ(report.scenes.size(), 1u) << progress.str();
+  const auto& modes = report.scenes[0].modes;
+  ASSERT_EQ(modes.size(), 2u) << table.str();  // the reference row and the default
+  EXPECT_TRUE(bench::isDefaultMode(modes[1].mode)) << modes[1].mode;
+  ASSERT_EQ(modes[1].status, "ok");
+  EXPECT_LE(modes[1].error.rmse, 0.002);
+  EXPECT_LE(modes[1].error.maxAbs, 3.0 / 255);
 }
 
 }  // namespace
