@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "../reference/TestMeshes.h"
+#include "TestRenders.h"
 #include "../reference/TestScenes.h"
 #include "core/Error.h"
 #include "raycast/RaycastParams.h"
@@ -23,6 +24,9 @@
 
 namespace ptvr {
 namespace {
+
+using test::raycast;
+using test::reference;
 
 using reference::test::constantTf;
 using reference::test::cubeGridMesh;
@@ -49,21 +53,6 @@ Diff diff(const ImageRGBA& a, const ImageRGBA& b) {
   }
   d.rmse = std::sqrt(sum / double(a.pixels.size()));
   return d;
-}
-
-ImageRGBA raycast(const Scene& s, float maxOpacity = 1.f, FrameStats* statsOut = nullptr) {
-  RaycastRenderer r({.maxOpacity = maxOpacity, .threads = 2});
-  FrameStats stats;
-  ImageRGBA img = r.render(s, stats);
-  if (statsOut) *statsOut = stats;
-  return img;
-}
-
-ImageRGBA reference(const Scene& s) {
-  RendererOptions options;
-  options.threads = 2;
-  FrameStats stats;
-  return ReferenceRenderer(options).render(s, stats);
 }
 
 // Renders s both ways and checks the largest difference.

@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRenders.h"
+
 #include "image/ImageCompare.h"
 #include "image/ImageIO.h"
 #include "raycast/RaycastRenderer.h"
@@ -27,22 +29,10 @@
 namespace ptvr::stability {
 namespace {
 
+using test::raycast;
+using test::reference;
+
 constexpr double kMax = 1e-5, kMean = 1e-6;
-
-ImageRGBA raycast(const Scene& s, FrameStats* statsOut = nullptr) {
-  RaycastRenderer r({.maxOpacity = 1.f, .threads = 2});
-  FrameStats stats;
-  ImageRGBA img = r.render(s, stats);
-  if (statsOut) *statsOut = stats;
-  return img;
-}
-
-ImageRGBA reference(const Scene& s) {
-  RendererOptions options;
-  options.threads = 2;
-  FrameStats stats;
-  return ReferenceRenderer(options).render(s, stats);
-}
 
 double meanAbs(const ImageRGBA& a, const ImageRGBA& b) {
   double s = 0;
@@ -79,7 +69,7 @@ TEST(RaycastStabilityTest, DegenerateCellsMatchReference) {
   for (const auto& c : degenerateCases()) {
     const Scene s = makeScene(c.mesh, c.view, constantTf(2.0));
     FrameStats stats;
-    const ImageRGBA img = raycast(s, &stats);
+    const ImageRGBA img = raycast(s, 1.f, &stats);
     for (const auto& [n, v] : stats.counters) {
       if (n == counter::kWalkStepLimits) {
         EXPECT_EQ(v, 0) << c.name;
