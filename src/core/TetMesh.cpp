@@ -131,10 +131,6 @@ const std::vector<glm::vec3>& TetMesh::vertexGradients(std::size_t array) const 
 
 namespace {
 
-bool repeatsVertex(const Tet& t) {
-  return t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3];
-}
-
 // A face under its smallest vertex: the other two (sorted) and whose face it is.
 struct FaceEntry {
   std::uint32_t v1, v2, cell;

@@ -24,6 +24,12 @@ namespace ptvr {
 
 using Tet = std::array<std::uint32_t, 4>;
 
+// Whether a cell names one vertex twice (zero volume by construction; e.g. SPX's cell 1):
+// such cells take no part in the adjacency, the gradients or the boundary.
+inline bool repeatsVertex(const Tet& t) {
+  return t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3];
+}
+
 // Neighbour of a cell across one face; kBoundary when the face lies on the boundary.
 inline constexpr std::int32_t kBoundary = -1;
 

@@ -15,8 +15,7 @@ double cellGradient6V(const TetMesh& mesh, std::span<const float> values, std::s
                       glm::dvec3& gradient) {
   const Tet& t = mesh.tets[c];
   gradient = glm::dvec3(0.0);
-  if (t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3])
-    return 0.0;
+  if (repeatsVertex(t)) return 0.0;
   const glm::dvec3 p0(mesh.positions[t[0]]);
   const glm::dvec3 e1 = glm::dvec3(mesh.positions[t[1]]) - p0;
   const glm::dvec3 e2 = glm::dvec3(mesh.positions[t[2]]) - p0;

@@ -20,10 +20,6 @@ namespace {
 
 bool finite3(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-bool repeats(const Tet& t) {
-  return t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3];
-}
-
 std::string plural(std::size_t n, const char* one, const char* many) {
   return withCommas(n) + " " + (n == 1 ? one : many);
 }
@@ -44,7 +40,7 @@ NonManifold nonManifoldFaces(const TetMesh& mesh) {
   faces.reserve(4 * mesh.cellCount());
   for (std::uint32_t c = 0; c < mesh.cellCount(); ++c) {
     const Tet& t = mesh.tets[c];
-    if (repeats(t)) continue;
+    if (repeatsVertex(t)) continue;
     for (int f = 0; f < 4; ++f) {
       const auto s = faceSlots(f);
       std::array<std::uint32_t, 3> v{t[std::size_t(s[0])], t[std::size_t(s[1])], t[std::size_t(s[2])]};
@@ -158,7 +154,7 @@ void checkOnly(TetMesh& mesh, const std::string& where) {
   const MeshQuality& q = mesh.quality();
   if (q.repeatedVertexCells > 0) {
     std::uint32_t c = 0;
-    while (c + 1 < mesh.cellCount() && !repeats(mesh.tets[c])) ++c;
+    while (c + 1 < mesh.cellCount() && !repeatsVertex(mesh.tets[c])) ++c;
     const Tet& t = mesh.tets[c];
     mesh.readerNotes.push_back(
         "warning: " + plural(q.repeatedVertexCells, "cell repeats", "cells repeat") + " a vertex (first: cell " +
@@ -261,7 +257,7 @@ std::vector<Tet> drawableCells(const TetMesh& mesh, const std::vector<char>& bad
       continue;
     }
     for (auto& v : t) v = target[v];
-    if (repeats(t)) {
+    if (repeatsVertex(t)) {
       ++r.droppedRepeated;
       continue;
     }

@@ -7,11 +7,6 @@ namespace ptvr::reference {
 
 namespace {
 
-bool repeatsVertex(const Tet& t) {
-  return t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] ||
-         t[2] == t[3];
-}
-
 // A flat (zero-volume) cell says nothing about which side of its boundary face is
 // outside. The boundary surface does: neighbouring boundary triangles run through their
 // shared edge in opposite directions, so orientation spreads from the faces of proper
