@@ -1,5 +1,7 @@
 #include "renderers/DefaultChoice.h"
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <set>
@@ -42,31 +44,33 @@ std::set<std::string> takers(const std::string& key) {
   return out;
 }
 
+std::string owners(const std::set<std::string>& names) {
+  return joinNames(std::vector<std::string>(names.begin(), names.end())) + "'s";
+}
+
 }  // namespace
 
 RendererChoice chooseDefaultRenderer(const RendererOptions& options) {
-  // An explicit option that only some renderers take narrows the choice to them.
+  // Each explicit option that only some renderers take narrows the choice to them.
   std::vector<std::string> keys;
   if (!options.sorter.empty()) keys.push_back("sorter");
   for (const auto& [key, value] : options.params) keys.push_back(key);
-  std::set<std::string> allowed;
+  std::set<std::string> allowed;  // empty: no option narrowed it
   std::string because;
   for (const auto& key : keys) {
     const std::set<std::string> t = takers(key);
     if (t.empty()) continue;  // nobody takes it: create() names the option and the valid ones
-    if (because.empty()) {
-      allowed = t;
-    } else {
+    if (!allowed.empty()) {
       std::set<std::string> both;
-      for (const auto& n : t)
-        if (allowed.count(n)) both.insert(n);
+      std::set_intersection(t.begin(), t.end(), allowed.begin(), allowed.end(), std::inserter(both, both.end()));
       if (both.empty())
-        throw Error("--renderer auto: --" + key + " is " + joinNames(std::vector<std::string>(t.begin(), t.end())) +
-                    "'s, but " + because + "; name the renderer with --renderer");
-      allowed = both;
+        throw Error("--renderer auto: --" + key + " is " + owners(t) + ", but " + because +
+                    "; name the renderer with --renderer");
+      allowed = std::move(both);
+    } else {
+      allowed = t;
     }
-    because = (because.empty() ? "" : because + ", ") + "--" + key + " is " +
-              joinNames(std::vector<std::string>(allowed.begin(), allowed.end())) + "'s";
+    because += (because.empty() ? "--" : ", --") + key + " is " + owners(allowed);
   }
   if (allowed.size() == 1) return {*allowed.begin(), because};
   auto may = [&](const char* name) {
