@@ -45,14 +45,17 @@ Budget makeBudget(const BudgetOptions& options) {
     b.description = std::to_string(*options.brickCells) + " cells (--brick-cells)";
   } else if (options.gpuMemory) {
     const std::size_t bytes = parseByteSize("--gpu-memory", *options.gpuMemory);
-    // A lone tetrahedron with its own four vertices is the smallest brick.
-    if (double(bytes) < GpuFootprint::bytes(1, 4))
-      throw Error("--gpu-memory: " + *options.gpuMemory + " is less than one cell needs (" +
-                  std::to_string(int(GpuFootprint::bytes(1, 4))) + " bytes)");
+    // A lone tetrahedron with its own four vertices is the smallest brick, and half the
+    // resident bytes must hold one.
+    if (double(bytes) < 2 * GpuFootprint::bytes(1, 4))
+      throw Error("--gpu-memory: " + *options.gpuMemory + " is less than two cells need (" +
+                  std::to_string(int(2 * GpuFootprint::bytes(1, 4))) + " bytes)");
     b.perCell = GpuFootprint::kPerCell;
     b.perVertex = GpuFootprint::kPerVertex;
-    b.limit = double(bytes);
-    b.description = std::to_string(bytes) + " GPU bytes (--gpu-memory " + *options.gpuMemory + ")";
+    b.resident = double(bytes);
+    b.limit = double(bytes) / 2;
+    b.description = std::to_string(bytes) + " GPU bytes resident (--gpu-memory " + *options.gpuMemory +
+                    "; bricks of at most half that)";
   } else {
     b.description = "none (one brick)";
   }

@@ -126,9 +126,10 @@ Outcome process(const Work& w, const Budget& budget, bool parallel) {
 
 }  // namespace
 
-BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& budget,
+BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& given,
                              const PartitionOptions& options) {
   const auto t0 = Clock::now();
+  const Budget budget = given.forMesh(mesh->cellCount(), mesh->vertexCount());
   BrickPartition p;
   p.origin = mesh->origin;
   p.stats.sourceCells = mesh->cellCount();

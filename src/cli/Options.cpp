@@ -81,15 +81,7 @@ void addMeshOptions(CLI::App& app, scene::MeshOptions& mesh) {
 }
 
 void addBrickOptions(CLI::App& app, bricks::BudgetOptions& budget) {
-  const char* group = "Bricks";
-  app.add_option("--brick-cells", budget.brickCells,
-                 "Cut the mesh into bricks (disjoint boxes, cells clipped exactly at their faces) of "
-                 "at most N cells each")
-      ->check(CLI::PositiveNumber)->group(group);
-  app.add_option("--gpu-memory", budget.gpuMemory,
-                 "Cut the mesh into bricks that each fit SIZE of GPU memory (e.g. 256M, 1.5G; "
-                 "cells and vertices counted as the GL renderers store them)")
-      ->type_name("SIZE")->group(group);
+  addRows(app, budget, scene::brickOptionRows());
 }
 
 void addViewOptions(CLI::App& app, scene::ViewOptions& view) {

@@ -119,7 +119,7 @@ private:
       walk_.integrateVolume(L.segT0[l], t1, L.segS0[l], L.s0[l], ray, r.acc);
     else
       ++counters_.transparentSteps;
-    const bool opaque = walk_.opaque(r.acc);
+    const bool opaque = walk_.opaque(r.acc, ray);
     const bool limit = ++r.steps >= walk_.maxSteps();
     const bool ends = L.next[l] == kNoCell || !(t1 < ray.tFar) || opaque;
     if (!ends && !limit) return;

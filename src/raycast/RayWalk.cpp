@@ -27,7 +27,7 @@ WalkRay RayWalk::toWalk(const Ray& ray) const {
   const double shift = -glm::dot(origin, ray.direction);
   const glm::dvec3 o = origin + shift * ray.direction;
   return {glm::vec3(o), glm::vec3(ray.direction), float(ray.tNear * inv - shift),
-          float(ray.tFar * inv - shift)};
+          float(ray.tFar * inv - shift), settings_.maxOpacity};
 }
 
 glm::vec4 RayWalk::trace(const WalkRay& ray, WalkCounters& counters) const {
@@ -45,7 +45,7 @@ glm::vec4 RayWalk::trace(const WalkRay& ray, WalkCounters& counters) const {
     if (!first) ++counters.reentries;
     first = false;
     reached = std::max(reached, walk(entry, ray, acc, counters));
-    if (opaque(acc)) {
+    if (opaque(acc, ray)) {
       ++counters.terminated;
       break;
     }
@@ -139,7 +139,7 @@ float RayWalk::walk(const Entry& entry, const WalkRay& ray, FloatAccumulator& ac
     const std::uint32_t opposite = st.ids[k2];
     const int slot = cv.x == opposite ? 0 : cv.y == opposite ? 1 : cv.z == opposite ? 2 : 3;
     const std::uint32_t nw = record.next[slot];
-    if (nw == kNoCell || !(t1 < ray.tFar) || opaque(acc)) return t1;
+    if (nw == kNoCell || !(t1 < ray.tFar) || opaque(acc, ray)) return t1;
     // Carry the exit face into the next cell.
     State next;
     const int from[2] = {k, k1};
@@ -236,7 +236,7 @@ void RayWalk::crossSurfaces(const State& st, float t0, float t1, float s0, float
     const glm::dvec3 toLight = settings_.light.headlight ? toEye : settings_.lightLocal - p;
     acc.add(glm::vec4(shadeIsoSurface(settings_.surfaces[i], settings_.light, gradient, toEye, toLight)));
     ++counters.isoHits;
-    if (opaque(acc)) return;
+    if (opaque(acc, ray)) return;
   }
   if (drawVolume_ && tb > tPrev) tf_.integrate((tb - tPrev) * lengthScale(), sPrev, scalarAt(tb), acc);
 }

@@ -72,6 +72,10 @@ struct WalkSettings {
 struct WalkRay {
   glm::vec3 o, d;
   float tNear, tFar;
+  // Early termination: the walk stops once the ray's own opacity reaches this (≥ 1:
+  // never). WalkSettings::maxOpacity, lowered for a ray behind what is already drawn in
+  // front of the mesh (Scene::front): (m − α_front) / (1 − α_front).
+  float stopAlpha = 1.f;
 };
 
 // The face a ray entered its current cell by: vertices (ids), their positions relative
@@ -140,9 +144,8 @@ public:
                        FloatAccumulator& acc) const;
   // Inline: called after every integrated segment of every lane (2.6% of a frame's
   // samples out of line, perf on Oxygen Post at 512²).
-  bool opaque(const FloatAccumulator& acc) const {
-    return acc.transmittance <= 0.f ||
-           (settings_.maxOpacity < 1.f && acc.alpha() >= settings_.maxOpacity);
+  bool opaque(const FloatAccumulator& acc, const WalkRay& ray) const {
+    return acc.transmittance <= 0.f || (ray.stopAlpha < 1.f && acc.alpha() >= ray.stopAlpha);
   }
 
 private:

@@ -92,6 +92,21 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
                                  scene.volume, config_.maxOpacity};
   const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
 
+  const ImageRGBA* front = scene.front && config_.maxOpacity < 1.f ? scene.front : nullptr;
+  if (front && (front->width != scene.width || front->height != scene.height))
+    throw Error("raycast: the image in front is " + std::to_string(front->width) + "x" +
+                std::to_string(front->height) + ", the scene " + std::to_string(scene.width) + "x" +
+                std::to_string(scene.height));
+  // A ray behind opacity α_front stops when its own reaches (m − α_front) / (1 − α_front),
+  // where the whole ray's reaches m; one already there is not walked.
+  auto behindFront = [m = config_.maxOpacity](raycast::WalkRay& ray, float alphaFront) {
+    if (alphaFront >= m) {
+      ray.tFar = ray.tNear;
+      return;
+    }
+    ray.stopAlpha = (m - alphaFront) / (1.f - alphaFront);
+  };
+
   ImageRGBA image(scene.width, scene.height);
   const int tilesX = (scene.width + kTile - 1) / kTile, tilesY = (scene.height + kTile - 1) / kTile;
   const int tiles = tilesX * tilesY;
@@ -119,8 +134,11 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
       glm::vec4 colours[kTile * kTile];
       std::size_t n = 0;
       for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          rays[n++] = walk.toWalk(localCamera.pixelRay(x, y, scene.width, scene.height));
+        for (int x = x0; x < x1; ++x) {
+          raycast::WalkRay& ray = rays[n++];
+          ray = walk.toWalk(localCamera.pixelRay(x, y, scene.width, scene.height));
+          if (front) behindFront(ray, front->at(x, y)[3]);
+        }
       if (packets) {
         raycast::tracePacketed(walk, rays, n, colours, counters, kernel);
       } else {

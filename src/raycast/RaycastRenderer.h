@@ -10,7 +10,9 @@
 //   "cull"     when the opacity curve, the iso-values or the volume switch change: one
 //              byte per cell, set where the cell can contribute (culling/
 //              EmptySpaceCulling.h); the others cost a step and no integration.
-//   "trace"    OpenMP over 16×16 tiles.
+//   "trace"    OpenMP over 16×16 tiles. Behind Scene::front (bricks drawn before this
+//              one) each ray starts as opaque as what lies in front of it, for early
+//              termination; a ray already at --max-opacity is not walked.
 // Counters (render/Counters.h): rays, cell segments, steps per ray, boundary entries,
 // boundary re-entries, terminated rays, walk fallbacks, walk step limits, pieces, iso
 // hits, cells culled, skipped boundary faces, threads. A note says which device ran and

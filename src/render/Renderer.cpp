@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include "render/BrickedRenderer.h"
+
 #include "core/Error.h"
 #include "core/JoinNames.h"
 
@@ -39,7 +41,13 @@ std::unique_ptr<Renderer> RendererRegistry::create(const std::string& name,
   // Here rather than in each factory, so that no renderer can drop a parameter it was
   // given without a word.
   checkParams(name, e.params, options.params);
-  return e.factory(options);
+  if (!options.bricks.given()) return e.factory(options);
+  const bricks::Budget budget = bricks::makeBudget(options.bricks);  // option errors first
+  RendererOptions each = options;
+  each.bricks = {};
+  return std::make_unique<BrickedRenderer>(
+      name, [factory = e.factory, each] { return factory(each); }, budget,
+      bricks::PartitionOptions{options.progress, options.threads});
 }
 
 std::vector<std::string> RendererRegistry::names() const {

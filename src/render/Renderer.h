@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bricks/BrickBudget.h"
 #include "core/Image.h"
 #include "render/FrameStats.h"
 #include "render/RendererParams.h"
@@ -26,6 +27,9 @@ struct RendererOptions {
   // not declared with an Error that lists the valid ones. A key not given takes its
   // declared default.
   ParamValues params;
+  // Bricks (--brick-cells, --gpu-memory): when given, create() wraps the renderer in a
+  // BrickedRenderer (render/BrickedRenderer.h) that draws the mesh brick by brick.
+  bricks::BudgetOptions bricks;
   bool operator==(const RendererOptions&) const = default;
 };
 

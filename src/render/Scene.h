@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/Camera.h"
+#include "core/Image.h"
 #include "core/IsoSurface.h"
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
@@ -28,6 +29,12 @@ struct Scene {
   // longer than a frame to rebuild may draw with the last data while it rebuilds in the
   // background (stages/BackgroundBuild.h; counter "tf tables pending"). Off: exact.
   bool interactive = false;
+  // What is already drawn in front of this mesh (render/BrickedRenderer.h: the bricks
+  // before this one, front to back), premultiplied, width × height; null: nothing. The
+  // caller composites the frame's image behind it. A renderer that stops rays early
+  // (raycast's --max-opacity) counts its opacity, so that a ray stops where it would
+  // have stopped in the whole mesh; the others ignore it.
+  const ImageRGBA* front = nullptr;
 };
 
 }  // namespace ptvr

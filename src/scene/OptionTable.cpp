@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "bricks/BrickBudget.h"
 #include "core/Error.h"
 #include "core/JoinNames.h"
 #include "io/MeshReader.h"
@@ -69,6 +70,32 @@ std::vector<MeshOptionRow> meshOptionRows() {
   };
 }
 
+std::vector<BrickOptionRow> brickOptionRows() {
+  using B = bricks::BudgetOptions;
+  const std::string group = "Bricks";
+  return {
+      {"brick-cells", group,
+       "Cut the mesh into bricks (disjoint boxes, cells clipped exactly at their faces) of at most N cells "
+       "each, drawn one by one in visibility order",
+       false, "N", "",
+       [](B& b, const std::string& s) {
+         const double v = number("brick-cells", s);
+         if (!(v >= 1) || v != std::floor(v) || v > 1e15)
+           throw Error("--brick-cells: '" + s + "' must be a whole number of cells, 1 or more");
+         b.brickCells = std::size_t(v);
+       }},
+      {"gpu-memory", group,
+       "GPU memory the mesh may keep resident (e.g. 256M, 1.5G; cells and vertices counted as the GL "
+       "renderers store them): a larger mesh is cut into bricks of at most half of it, and the bricks "
+       "that do not stay resident stream through every frame",
+       false, "SIZE", "",
+       [](B& b, const std::string& s) {
+         (void)bricks::parseByteSize("--gpu-memory", s);  // refused here, not at the first frame
+         b.gpuMemory = s;
+       }},
+  };
+}
+
 std::vector<ViewOptionRow> viewOptionRows() {
   using V = ViewOptions;
   const std::string cam = "Camera (vtkCamera semantics)";
@@ -82,7 +109,7 @@ std::vector<ViewOptionRow> viewOptionRows() {
   std::vector<std::string> sorterDefaults;
   for (const auto& [n, e] : RendererRegistry::instance().entries())
     if (e.usesSorter()) sorterDefaults.push_back(e.defaultSorter + " for " + n);
-  return {
+  std::vector<ViewOptionRow> rows = {
       {"azimuth", cam, "Rotate about the view-up through the focal point (degrees)", false, "DEGREES", "0",
        [](V& v, const std::string& s) { v.camera.azimuth = number("azimuth", s); }},
       {"elevation", cam, "Rotate about direction x view-up (degrees), then orthogonalize the view-up", false,
@@ -157,6 +184,10 @@ std::vector<ViewOptionRow> viewOptionRows() {
       {"stats", out, "Print what the frame did (phases, counters)", true, "", "",
        [](V& v, const std::string& s) { v.stats = flagValue("stats", s); }},
   };
+  for (BrickOptionRow& b : brickOptionRows())
+    rows.push_back({b.key, b.group, b.help, b.flag, b.typeName, b.defaultText,
+                    [set = std::move(b.set)](V& v, const std::string& s) { set(v.rendererOptions.bricks, s); }});
+  return rows;
 }
 
 std::vector<std::string> optionKeys() {

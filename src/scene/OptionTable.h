@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bricks/BrickBudget.h"
 #include "scene/ViewOptions.h"
 
 namespace ptvr::scene {
@@ -27,12 +28,17 @@ struct OptionRow {
   std::function<void(Target&, const std::string&)> set;
 };
 using MeshOptionRow = OptionRow<MeshOptions>;
+using BrickOptionRow = OptionRow<bricks::BudgetOptions>;
 using ViewOptionRow = OptionRow<ViewOptions>;
 
 // How the mesh file is read (--q, --format, --array, --time-step, --sanitize), without
 // the positional mesh path.
 std::vector<MeshOptionRow> meshOptionRows();
-// Every other shared option: camera, transfer function, iso-surfaces, output, renderer.
+// How bricks are sized (--brick-cells, --gpu-memory): part of viewOptionRows (they fill
+// RendererOptions::bricks), and `ptvr info`'s own.
+std::vector<BrickOptionRow> brickOptionRows();
+// Every other shared option: camera, transfer function, iso-surfaces, output, renderer,
+// bricks.
 // Built on each call (help texts list the registered renderers, sorters and presets).
 std::vector<ViewOptionRow> viewOptionRows();
 

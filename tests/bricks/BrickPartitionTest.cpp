@@ -134,8 +134,12 @@ TEST(BrickPartition, AGpuByteBudgetCountsCellsAndVertices) {
   const std::size_t bytes = 16 * 1024;
   const BrickPartition p = partitionMesh(m, makeBudget({std::nullopt, std::to_string(bytes)}));
   EXPECT_GT(p.bricks.size(), 1u);
+  // --gpu-memory is what stays resident: bricks of at most half of it
   for (const Brick& b : p.bricks)
-    EXPECT_LE(GpuFootprint::bytes(b.mesh->cellCount(), b.mesh->vertexCount()), double(bytes));
+    EXPECT_LE(GpuFootprint::bytes(b.mesh->cellCount(), b.mesh->vertexCount()), double(bytes) / 2);
+  const double whole = GpuFootprint::bytes(m->cellCount(), m->vertexCount());
+  const BrickPartition fits = partitionMesh(m, makeBudget({std::nullopt, std::to_string(std::size_t(whole))}));
+  EXPECT_EQ(fits.bricks.size(), 1u) << "a mesh that fits the resident bytes is one brick";
 }
 
 // The bricks a ray passes through (more than touching), farthest entry first.
