@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <vector>
 #include <unistd.h>
 
 #include "cli/Commands.h"
@@ -12,6 +13,7 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "image/ImageIO.h"
+#include "render/BrickedRenderer.h"
 #include "render/Counters.h"
 #include "scene/FrameRenderer.h"
 #include "scene/ViewArgs.h"
@@ -23,17 +25,34 @@ namespace {
 
 // For renderers that draw in a sorter's order: how many interior faces that order draws
 // the wrong way round in this view (one extra sort, outside the frame's timings).
-void printViolations(const Scene& scene, const std::string& renderer, const RendererOptions& ro) {
+// The violations of the order the renderer drew in: of each brick's own order when it
+// drew in bricks (cutting must add none inside a brick).
+void printViolations(const Scene& scene, const std::string& renderer, const RendererOptions& ro,
+                     const Renderer* drew) {
   const auto& entry = RendererRegistry::instance().entries().at(renderer);
   if (!entry.usesSorter()) return;
   const std::string name = ro.sorter.empty() ? entry.defaultSorter : ro.sorter;
-  const auto v = countSorterViolations(name, *scene.mesh, sortViewFrom(scene.camera));
-  std::cerr << "  visibility violations (" << name << "): ";
-  if (!v)
-    std::cerr << "not counted (a GL sorter; it sorts the same centroid keys as radix)\n";
-  else
-    std::cerr << v->faces << " interior faces"
-              << (v->exact ? " (the order is exact for this mesh and view)" : "") << "\n";
+  const auto* bricked = dynamic_cast<const BrickedRenderer*>(drew);
+  std::vector<const TetMesh*> meshes{scene.mesh};
+  if (bricked && bricked->partition() && bricked->partition()->bricks.size() > 1) {
+    meshes.clear();
+    for (const bricks::Brick& b : bricked->partition()->bricks) meshes.push_back(b.mesh.get());
+  }
+  std::size_t faces = 0;
+  bool exact = true;
+  for (const TetMesh* mesh : meshes) {
+    const auto v = countSorterViolations(name, *mesh, sortViewFrom(scene.camera));
+    if (!v) {
+      std::cerr << "  visibility violations (" << name
+                << "): not counted (a GL sorter; it sorts the same centroid keys as radix)\n";
+      return;
+    }
+    faces += v->faces;
+    exact = exact && v->exact;
+  }
+  std::cerr << "  visibility violations (" << name << "): " << faces << " interior faces"
+            << (meshes.size() > 1 ? " (in " + std::to_string(meshes.size()) + " bricks' orders)" : "")
+            << (exact ? " (the order is exact for this mesh and view)" : "") << "\n";
 }
 
 void printStats(const Scene& scene, const std::string& renderer, const FrameStats& stats,
@@ -60,10 +79,12 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
       os << std::setprecision(6) << std::defaultfloat << v << std::fixed << "\n";
   }
   os.unsetf(std::ios::floatfield);
-  // Per tetrahedron: what the mesh holds on the host (derived data included) and what the
+  // Per tetrahedron of the mesh: what the host holds (derived data included) and what the
   // renderer holds on the GPU (its "gpu bytes": mesh, order, tables and framebuffer).
   const double cells = double(std::max<std::size_t>(1, scene.mesh->cellCount()));
-  os << "  bytes per tet: host " << std::setprecision(1) << std::fixed << double(scene.mesh->hostBytes()) / cells;
+  // With bricks the host holds the mesh and its bricks.
+  const double hostBytes = double(scene.mesh->hostBytes()) + std::max(0.0, stats.counter(counter::kBrickHostBytes, 0));
+  os << "  bytes per tet: host " << std::setprecision(1) << std::fixed << hostBytes / cells;
   if (const double gpu = stats.counter(counter::kGpuBytes); gpu >= 0) os << ", gpu " << gpu / cells;
   os << "\n";
   os.unsetf(std::ios::floatfield);
@@ -105,7 +126,7 @@ Run addRenderCommand(CLI::App& app) {
     const double writeSeconds = secondsSince(t1);
     if (view->stats) {
       printStats(scene, frame.renderer, stats, loadSeconds, frame.seconds, writeSeconds);
-      printViolations(scene, frame.renderer, ro);
+      printViolations(scene, frame.renderer, ro, frameRenderer.renderer());
     }
     std::cerr << "ptvr render: wrote " << *out << " (" << scene.width << "x" << scene.height
               << ", " << frame.renderer << ")\n";

@@ -32,6 +32,8 @@ public:
   // `progress`: a progress bar on stderr for long renders (RendererOptions::progress).
   // Throws Error naming the option at fault, or the renderer's Error.
   Frame render(const TetMesh& mesh, const ViewOptions& view, bool progress = false);
+  // The renderer the last frame drew with (null before the first).
+  const Renderer* renderer() const { return renderer_.get(); }
 
 private:
   std::string name_;

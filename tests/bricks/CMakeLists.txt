@@ -8,3 +8,11 @@ ptvr_add_test(bricks_partition_test LABELS cpu
 ptvr_add_test(bricks_reference_test LABELS cpu
   SOURCES BrickedReferenceTest.cpp
   LIBS ptvr_bricks ptvr_reference ptvr_io ptvr_image ptvr_sort)
+ptvr_add_test(bricks_screen_test LABELS cpu
+  SOURCES BrickScreenTest.cpp
+  LIBS ptvr_bricks ptvr_sort)
+# The bricked renderer as the registry makes it, for every renderer: image equality with
+# the unbricked image, streaming, time steps (hapt needs a GL context).
+ptvr_add_test(bricks_renderer_gl_test LABELS gl
+  SOURCES BrickedRendererGLTest.cpp
+  LIBS ptvr_builtin_renderers ptvr_bricks ptvr_io ptvr_image ptvr_sort)
