@@ -453,7 +453,10 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       ++modeIndex;
       progress << "bench: " << tag << " mode " << modeIndex << "/" << modes.size() << " "
                << mode.name << "\n" << std::flush;
-      ModeResult r = runMode(mode, scene, reference, config, imageDir, bs.orbit);
+      BenchMode bricked = mode;  // the scene's bricks, over the command line's
+      if (bs.view.rendererOptions.bricks.given() && mode.renderer != "reference")
+        bricked.options.bricks = bs.view.rendererOptions.bricks;
+      ModeResult r = runMode(bricked, scene, reference, config, imageDir, bs.orbit);
       if (mode.renderer == "reference") r.isReference = false;  // the check row
       if (!r.sorter.empty() && r.status == "ok" && !config.timingOnly) {
         auto it = violationsBySorter.find(r.sorter);

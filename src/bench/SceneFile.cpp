@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bricks/BrickBudget.h"
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 #include "core/JoinNames.h"
@@ -81,7 +82,7 @@ const std::set<std::string>& knownKeys() {
       "azimuth",       "elevation",  "zoom",        "parallel",      "parallel_scale",
       "camera_position", "focal_point", "view_up",  "view_angle",    "clipping_range",
       "iso",           "light",      "volume",      "modes",         "series",
-      "prefetch",      "static_frames", "orbit"};
+      "prefetch",      "static_frames", "orbit",      "brick_cells",   "gpu_memory"};
   return keys;
 }
 
@@ -276,6 +277,17 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
     }
   } else if (key == "static_frames") {
     s.staticFrames = int(wholeNumber(w, key, v, 1000));
+  } else if (key == "brick_cells") {
+    view.rendererOptions.bricks.brickCells = std::size_t(wholeNumber(w, key, v, 1'000'000'000'000));
+    if (*view.rendererOptions.bricks.brickCells == 0) throw Error(w.at(key) + ": a brick needs at least one cell");
+  } else if (key == "gpu_memory") {
+    const std::string size = string(w, key, v);
+    try {
+      (void)bricks::parseByteSize("--gpu-memory", size);
+    } catch (const Error& e) {
+      throw Error(w.at(key) + ": " + e.what());
+    }
+    view.rendererOptions.bricks.gpuMemory = size;
   } else if (key == "orbit") {
     s.orbit = number(w, key, v);
     if (!(std::abs(s.orbit) <= 180))

@@ -18,7 +18,9 @@
 //        {"value", "color" (name, #rrggbb or [r,g,b] in 0..1), "opacity"} objects),
 //   light (--light: "headlight", "x,y,z[:a,d,s,n]", [x,y,z], or {"position": "headlight"
 //        or [x,y,z], "material": [ambient, diffuse, specular, shininess] or an object
-//        with those keys}), volume (--volume: true, or false for the iso-surfaces alone).
+//        with those keys}), volume (--volume: true, or false for the iso-surfaces alone),
+//   brick_cells (--brick-cells N), gpu_memory (--gpu-memory SIZE, e.g. "256M"): every mode
+//        of the scene draws in bricks (render/BrickedRenderer.h), over bench's own options.
 // Bench-only keys:
 //   modes: comma-separated globs; this scene runs only the selected modes that match
 //          (and the default mode, bench/Modes.h, when selected);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "bench/BenchRunner.h"
+#include "cli/Options.h"
 #include "bench/Defaults.h"
 #include "bench/Modes.h"
 #include "bench/Results.h"
@@ -28,6 +29,7 @@ struct BenchOptions {
   std::string backend = "egl";
   int threads = 0;
   bool saveImages = false, listModes = false, noPlot = false, timingOnly = false;
+  bricks::BudgetOptions bricks;  // every mode, unless a scene sizes its own
 };
 
 // Single-quotes `s` for the shell.
@@ -108,11 +110,13 @@ Run addBenchCommand(CLI::App& app) {
                 "Times only: no reference, no error and no violation count (huge meshes; tools/gpu-bench.sh)");
   cmd->add_flag("--list-modes", o->listModes, "List the modes and scenes, then exit");
   cmd->add_flag("--no-plot", o->noPlot, "Do not run tools/plot_bench.py");
+  addBrickOptions(*cmd, o->bricks);
   return [cmd, o]() -> int {
     if (!*cmd) return -1;
     RendererOptions base;
     base.backend = o->backend;
     base.threads = o->threads;
+    base.bricks = o->bricks;
     const auto modes = bench::selectModes(o->modes, base);
     std::vector<bench::BenchScene> scenes;
     for (auto& s : bench::readSceneFile(o->sceneFile, o->shared))

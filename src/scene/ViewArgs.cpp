@@ -93,7 +93,7 @@ std::string lightText(const Light& l) {
 }
 
 // The renderer's options: --renderer, --sorter, each declared parameter, --backend,
-// --threads, where they differ from the defaults. A named renderer is always written
+// --threads, the bricks' budget, where they differ from the defaults. A named renderer is always written
 // (`auto` may choose another on another machine); under `auto` every option given is
 // written, even at a renderer's default, since it steers the choice.
 std::string rendererText(const ViewArgs& v) {
@@ -117,6 +117,8 @@ std::string rendererText(const ViewArgs& v) {
   }
   if (ro.backend != RendererOptions{}.backend) s += " --backend " + shellQuote(ro.backend);
   if (ro.threads != 0) s += " --threads " + std::to_string(ro.threads);
+  if (ro.bricks.brickCells) s += " --brick-cells " + std::to_string(*ro.bricks.brickCells);
+  if (ro.bricks.gpuMemory) s += " --gpu-memory " + shellQuote(*ro.bricks.gpuMemory);
   return s;
 }
 

@@ -271,3 +271,16 @@ TEST(BenchSceneFileTest, ReadsPlaybackScenes) {
   s.series = std::string(PTVR_SOURCE_DIR) + "/meshes/run_%04d.vtu";
   EXPECT_TRUE(missingFiles(s).empty());
 }
+
+TEST(BenchSceneFileTest, BrickKeysSizeTheScenesBricks) {
+  const auto scenes = parse(R"([{"name": "a", "mesh": "m.vtu", "brick_cells": 5000},
+                                {"name": "b", "mesh": "m.vtu", "gpu_memory": "256M"}])");
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[0].view.rendererOptions.bricks.brickCells, std::optional<std::size_t>(5000));
+  EXPECT_EQ(scenes[1].view.rendererOptions.bricks.gpuMemory, std::optional<std::string>("256M"));
+  EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m.vtu", "brick_cells": 0}])"),
+            "scenes.json: scene 'a': key 'brick_cells': a brick needs at least one cell");
+  EXPECT_NE(errorOf(R"([{"name": "a", "mesh": "m.vtu", "gpu_memory": "lots"}])")
+                .find("scenes.json: scene 'a': key 'gpu_memory': --gpu-memory: 'lots' is not a size"),
+            std::string::npos);
+}

@@ -48,9 +48,15 @@ ptvr_cli_info(bundled_post "${V}2,288${T}8,750" "${PROJECT_SOURCE_DIR}/meshes/po
 # Bricks (issue #18): the partition's report, and the budget options' errors.
 ptvr_cli_info(bricks_post "\nbricks: +[0-9]+  \\(budget: 4000 cells \\(--brick-cells\\)\\)\ncells added by clipping: +[0-9,]+ .*\nbrick cells: +#0: [0-9,]+ cells.*\nhost bytes per tet: .*\nGPU bytes per tet: .*\npartition time: "
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --brick-cells 4000)
-ptvr_cli_info(bricks_post_gpu_memory "\nbricks: +[0-9]+  \\(budget: 65536 GPU bytes \\(--gpu-memory 64K\\)\\)"
+ptvr_cli_info(bricks_post_gpu_memory "\nbricks: +[0-9]+  \\(budget: 65536 GPU bytes resident \\(--gpu-memory 64K; bricks of at most half that\\)\\)"
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --gpu-memory 64K)
 ptvr_cli_error(gpu_memory_unit "--gpu-memory: '64Q' has an unknown unit 'Q'" info meshes/post.vtk --gpu-memory 64Q)
+ptvr_cli_error(brick_cells_zero "--brick-cells: '0' must be a whole number of cells, 1 or more"
+  render meshes/post.vtk -o ${PTVR_TEST_OUTPUT}/never.png --brick-cells 0)
+ptvr_cli_error(gpu_memory_render "--gpu-memory: 'lots' is not a size" render meshes/post.vtk
+  -o ${PTVR_TEST_OUTPUT}/never.png --gpu-memory lots)
+ptvr_cli_error(two_brick_budgets_render "--brick-cells and --gpu-memory both size the bricks"
+  render meshes/post.vtk -o ${PTVR_TEST_OUTPUT}/never.png --gpu-memory 1M --brick-cells 4)
 ptvr_cli_error(two_brick_budgets "--brick-cells and --gpu-memory both size the bricks"
   info meshes/post.vtk --gpu-memory 1M --brick-cells 4)
 if(EXISTS "${S}")
@@ -83,6 +89,13 @@ macro(ptvr_golden_case name golden limits)
 endmacro()
 include("${PROJECT_SOURCE_DIR}/tests/golden/cases.cmake")
 
+# --stats with bricks streamed under --gpu-memory: the bricks' counters, and the
+# violations counted in each brick's own order (MPVONC: none, cutting adds none).
+add_test(NAME cli.render.stats_bricks COMMAND ptvr render meshes/post.vtk --size 64,48 --renderer hapt
+  --sorter mpvonc --gpu-memory 120K --stats -o ${PTVR_TEST_OUTPUT}/stats_bricks.png
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.stats_bricks PROPERTIES LABELS gl
+  PASS_REGULAR_EXPRESSION "bricks: [0-9]+\n.*bricks streamed: [1-9][0-9]*\n.*visibility violations \\(mpvonc\\): 0 interior faces \\(in [0-9]+ bricks' orders\\)")
 # --stats reports the frame's phases and the sorter's visibility violations.
 add_test(NAME cli.render.stats COMMAND ptvr render meshes/post.vtk --size 64,48 --sorter mpvonc
   --stats -o ${PTVR_TEST_OUTPUT}/stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -17,6 +17,12 @@ ptvr_golden_case(post_reference post_reference.png "${PTVR_GOLDEN_REFERENCE_LIMI
 ptvr_golden_case(post_reference_exr post_reference.exr "${PTVR_GOLDEN_REFERENCE_EXR_LIMITS}"
   ARGS meshes/post.vtk --renderer reference --size 96,64 --elevation -60 --tf cool-warm
        --zoom 1.3)
+# Bricks (issue #18): the mesh cut into bricks and drawn brick by brick, composited front
+# to back, against the unbricked golden at its own float limits (the bricks' bound is
+# RMSE 1e-5; measured max 7e-7).
+ptvr_golden_case(post_reference_bricks_exr post_reference.exr "${PTVR_GOLDEN_REFERENCE_EXR_LIMITS}" CHECK_ONLY
+  ARGS meshes/post.vtk --renderer reference --size 96,64 --elevation -60 --tf cool-warm
+       --zoom 1.3 --brick-cells 1200)
 ptvr_golden_case(post_reference_parallel post_reference_parallel.png "${PTVR_GOLDEN_REFERENCE_LIMITS}"
   ARGS meshes/post.vtk --renderer reference --size 128,128 --parallel --elevation 80
        --tf viridis --background 0.2,0.2,0.3)
