@@ -13,8 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: ctest runs the tests of this file as parallel processes, and one
+// test's temporary file in a shared folder would fail another's noTemporaries().
 fs::path outDir() {
-  fs::path d = fs::path(PTVR_TEST_OUTPUT) / "image_io";
+  fs::path d = fs::path(PTVR_TEST_OUTPUT) / "image_io" /
+               ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }
