@@ -108,8 +108,12 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   };
 
   ImageRGBA image(scene.width, scene.height);
-  const int tilesX = (scene.width + kTile - 1) / kTile, tilesY = (scene.height + kTile - 1) / kTile;
-  const int tiles = tilesX * tilesY;
+  // Only the pixels the scene asks for (a brick's: Scene::region); the rest stay empty.
+  const PixelRect region = scene.region ? scene.region->clampedTo(scene.width, scene.height)
+                                        : PixelRect::whole(scene.width, scene.height);
+  const int tilesX = (region.x1 - region.x0 + kTile - 1) / kTile;
+  const int tilesY = (region.y1 - region.y0 + kTile - 1) / kTile;
+  const int tiles = region.empty() ? 0 : tilesX * tilesY;
   // Rays in the mesh's local coordinates (the camera shifted by −origin in double).
   Camera localCamera = scene.camera;
   localCamera.position -= mesh.origin;
@@ -128,8 +132,8 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
     raycast::WalkCounters counters;
 #pragma omp for schedule(dynamic, 1)
     for (int tile = 0; tile < tiles; ++tile) {
-      const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
+      const int x0 = region.x0 + (tile % tilesX) * kTile, y0 = region.y0 + (tile / tilesX) * kTile;
+      const int x1 = std::min(x0 + kTile, region.x1), y1 = std::min(y0 + kTile, region.y1);
       raycast::WalkRay rays[kTile * kTile];
       glm::vec4 colours[kTile * kTile];
       std::size_t n = 0;

@@ -111,6 +111,7 @@ ImageRGBA BrickedRenderer::render(const Scene& scene, FrameStats& stats) {
     Scene part = scene;
     part.mesh = brick.mesh.get();
     part.front = &image;
+    part.region = rect;
     FrameStats brickStats;
     const ImageRGBA brickImage = rendererFor(b).render(part, brickStats);
     merge.add(brickStats);

@@ -2,10 +2,12 @@
 // What one frame shows: a mesh, the scalar array to map, a camera, a transfer function,
 // and the image size. Passed explicitly to every renderer; there is no global state.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "core/Camera.h"
 #include "core/Image.h"
+#include "core/ImageComposite.h"
 #include "core/IsoSurface.h"
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
@@ -35,6 +37,10 @@ struct Scene {
   // (raycast's --max-opacity) counts its opacity, so that a ray stops where it would
   // have stopped in the whole mesh; the others ignore it.
   const ImageRGBA* front = nullptr;
+  // Only these pixels can show the mesh (render/BrickedRenderer.h: the brick's box on
+  // screen); a renderer may leave the others empty (raycast traces only these). None:
+  // the whole image.
+  std::optional<PixelRect> region;
 };
 
 }  // namespace ptvr
