@@ -23,6 +23,9 @@ CASES = [
           size=(48, 40))),
     (["--renderer", "reference", "--size", "40,32", "--azimuth", "10"],
      dict(renderer="reference", size=(40, 32), azimuth=10)),
+    (["--brick-cells", "2000", "--size", "64,48"], dict(brick_cells=2000, size=(64, 48))),
+    (["--gpu-memory", "100K", "--renderer", "hapt", "--size", "48,48"],
+     dict(gpu_memory="100K", renderer="hapt", size=(48, 48))),
 ]
 
 
