@@ -42,21 +42,25 @@ void FloatFramebuffer::clear(glm::vec4 rgba) const {
   glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, c);
 }
 
-ImageRGBA FloatFramebuffer::readback() const {
+ImageRGBA FloatFramebuffer::readback() const { return readback(PixelRect::whole(width_, height_)); }
+
+ImageRGBA FloatFramebuffer::readback(const PixelRect& region) const {
   ImageRGBA img(width_, height_);
+  const PixelRect r = region.clampedTo(width_, height_);
+  if (r.empty()) return img;
+  const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  std::vector<float> raw(img.pixels.size());
-  glReadnPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, GLsizei(raw.size() * sizeof(float)),
-                raw.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+  std::vector<float> raw(std::size_t(w) * std::size_t(h) * 4);
   // GL's row 0 is the bottom one; ImageRGBA's is the top.
-  const std::size_t row = std::size_t(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(img.at(0, y), &raw[std::size_t(height_ - 1 - y) * row], row * sizeof(float));
+  glReadnPixels(r.x0, height_ - r.y1, w, h, GL_RGBA, GL_FLOAT, GLsizei(raw.size() * sizeof(float)), raw.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+  const std::size_t row = std::size_t(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::memcpy(img.at(r.x0, r.y0 + y), &raw[std::size_t(h - 1 - y) * row], row * sizeof(float));
   return img;
 }
 

@@ -4,6 +4,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/Image.h"
+#include "core/ImageComposite.h"
 #include "gl/Handles.h"
 
 namespace ptvr {
@@ -22,6 +23,9 @@ public:
   void clear(glm::vec4 rgba) const;
   // Reads the attachment back (waits for the GPU), flipping GL's bottom-up rows.
   ImageRGBA readback() const;
+  // The same image with only `rect`'s pixels read (row 0 at the top); the others are 0. A
+  // brick's frame reads the pixels its box covers (Scene::region).
+  ImageRGBA readback(const PixelRect& rect) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

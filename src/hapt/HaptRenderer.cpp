@@ -268,7 +268,10 @@ ImageRGBA HaptRenderer::render(const Scene& scene, FrameStats& stats) {
     stats.addPhase("project", projecting);
   }
 
-  ImageRGBA image = timePhase(stats, "readback", [&] { return gpu.framebuffer->readback(); });
+  // A brick's frame (Scene::region) reads only the pixels its box covers.
+  ImageRGBA image = timePhase(stats, "readback", [&] {
+    return gpu.framebuffer->readback(scene.region.value_or(PixelRect::whole(scene.width, scene.height)));
+  });
   stats.setCounter(counter::kTets, double(mesh.cellCount()));
   stats.setCounter(counter::kGpuBytes, double(gpu.bytes()));
   return image;

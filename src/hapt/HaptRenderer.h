@@ -28,7 +28,7 @@
 //                                                                         hapt_fan.geom)
 //                 fragment stage: split at TF breakpoints, partial
 //                 pre-integration, premultiplied back-to-front `over`    (shaders/hapt.frag)
-//   "readback"  the RGBA32F framebuffer.
+//   "readback"  the RGBA32F framebuffer (a brick's frame: only Scene::region's pixels).
 //
 // Iso-surfaces (Scene::isoSurfaces, core/IsoSurface.h): the segment stops at each
 // iso-value it crosses, in ray order, and the shaded surface is composited between the
