@@ -52,6 +52,30 @@ void RaycastRenderer::prepare(const Scene& scene, FrameStats& stats) {
   stats.addPhase("prepare", secondsSince(t0));
 }
 
+namespace {
+
+// Scene::front where early termination needs it (max-opacity below 1), checked for size.
+const ImageRGBA* frontOf(const Scene& scene, float maxOpacity) {
+  const ImageRGBA* front = scene.front && maxOpacity < 1.f ? scene.front : nullptr;
+  if (front && (front->width != scene.width || front->height != scene.height))
+    throw Error("raycast: the image in front is " + std::to_string(front->width) + "x" +
+                std::to_string(front->height) + ", the scene " + std::to_string(scene.width) + "x" +
+                std::to_string(scene.height));
+  return front;
+}
+
+// A ray behind opacity α_front stops when its own reaches (m − α_front) / (1 − α_front),
+// where the whole ray's reaches m; one already there is not walked.
+void startBehind(raycast::WalkRay& ray, float alphaFront, float m) {
+  if (alphaFront >= m) {
+    ray.tFar = ray.tNear;
+    return;
+  }
+  ray.stopAlpha = (m - alphaFront) / (1.f - alphaFront);
+}
+
+}  // namespace
+
 void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
   const auto t0 = Clock::now();
   const std::vector<float> iso = sortedIsoValues(scene);
@@ -69,6 +93,34 @@ void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
     cullValid_ = true;
   }
   stats.addPhase("cull", secondsSince(t0));
+}
+
+void RaycastRenderer::report(const TetMesh& mesh, const raycast::WalkCounters& total, int threads,
+                             bool packets, raycast::PacketKernel kernel, FrameStats& stats) const {
+  stats.setCounter(counter::kTets, double(mesh.cellCount()));
+  stats.setCounter(counter::kRays, double(total.rays));
+  stats.setCounter(counter::kCellSegments, double(total.steps));
+  stats.setCounter(counter::kStepsPerRay, total.rays ? double(total.steps) / double(total.rays) : 0.0);
+  stats.setCounter(counter::kTransparentSteps, double(total.transparentSteps));
+  stats.setCounter(counter::kBoundaryEntries, double(total.entries));
+  stats.setCounter(counter::kBoundaryReentries, double(total.reentries));
+  stats.setCounter(counter::kTerminatedRays, double(total.terminated));
+  stats.setCounter(counter::kWalkFallbacks, double(total.fallbacks));
+  stats.setCounter(counter::kWalkStepLimits, double(total.stepLimits));
+  stats.setCounter(counter::kPieces, double(total.pieces));
+  stats.setCounter(counter::kIsoHits, double(total.isoHits));
+  stats.setCounter(counter::kCellsCulled, double(culled_));
+  stats.setCounter(counter::kSkippedBoundaryFaces, double(mesh_->skippedBoundaryFaces));
+  stats.setCounter(counter::kThreads, double(threads));
+  stats.notes.push_back(std::string("raycast: device cpu (the only backend built), ") +
+                        (packets ? std::string("rays in SIMD packets of 8 (") +
+                                       (kernel == raycast::PacketKernel::OmpSimd ? "omp simd"
+                                        : kernel == raycast::PacketKernel::Sse2 || !raycast::avx2Available() ? "SSE2"
+                                                                                 : "AVX2") + ")"
+                                 : std::string("one ray at a time")));
+  if (total.stepLimits > 0)
+    stats.notes.push_back("raycast: " + std::to_string(total.stepLimits) +
+                          " walks hit the step limit (inconsistent or overlapping cells)");
 }
 
 ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
@@ -92,19 +144,9 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
                                  scene.volume, config_.maxOpacity};
   const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
 
-  const ImageRGBA* front = scene.front && config_.maxOpacity < 1.f ? scene.front : nullptr;
-  if (front && (front->width != scene.width || front->height != scene.height))
-    throw Error("raycast: the image in front is " + std::to_string(front->width) + "x" +
-                std::to_string(front->height) + ", the scene " + std::to_string(scene.width) + "x" +
-                std::to_string(scene.height));
-  // A ray behind opacity α_front stops when its own reaches (m − α_front) / (1 − α_front),
-  // where the whole ray's reaches m; one already there is not walked.
+  const ImageRGBA* front = frontOf(scene, config_.maxOpacity);
   auto behindFront = [m = config_.maxOpacity](raycast::WalkRay& ray, float alphaFront) {
-    if (alphaFront >= m) {
-      ray.tFar = ray.tNear;
-      return;
-    }
-    ray.stopAlpha = (m - alphaFront) / (1.f - alphaFront);
+    startBehind(ray, alphaFront, m);
   };
 
   ImageRGBA image(scene.width, scene.height);
@@ -160,30 +202,7 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
     total += counters;
   }
   stats.addPhase("trace", secondsSince(t0));
-  stats.setCounter(counter::kTets, double(mesh.cellCount()));
-  stats.setCounter(counter::kRays, double(total.rays));
-  stats.setCounter(counter::kCellSegments, double(total.steps));
-  stats.setCounter(counter::kStepsPerRay, total.rays ? double(total.steps) / double(total.rays) : 0.0);
-  stats.setCounter(counter::kTransparentSteps, double(total.transparentSteps));
-  stats.setCounter(counter::kBoundaryEntries, double(total.entries));
-  stats.setCounter(counter::kBoundaryReentries, double(total.reentries));
-  stats.setCounter(counter::kTerminatedRays, double(total.terminated));
-  stats.setCounter(counter::kWalkFallbacks, double(total.fallbacks));
-  stats.setCounter(counter::kWalkStepLimits, double(total.stepLimits));
-  stats.setCounter(counter::kPieces, double(total.pieces));
-  stats.setCounter(counter::kIsoHits, double(total.isoHits));
-  stats.setCounter(counter::kCellsCulled, double(culled_));
-  stats.setCounter(counter::kSkippedBoundaryFaces, double(mesh_->skippedBoundaryFaces));
-  stats.setCounter(counter::kThreads, double(threads));
-  stats.notes.push_back(std::string("raycast: device cpu (the only backend built), ") +
-                        (packets ? std::string("rays in SIMD packets of 8 (") +
-                                       (kernel == raycast::PacketKernel::OmpSimd ? "omp simd"
-                                        : kernel == raycast::PacketKernel::Sse2 || !raycast::avx2Available() ? "SSE2"
-                                                                                 : "AVX2") + ")"
-                                 : std::string("one ray at a time")));
-  if (total.stepLimits > 0)
-    stats.notes.push_back("raycast: " + std::to_string(total.stepLimits) +
-                          " walks hit the step limit (inconsistent or overlapping cells)");
+  report(mesh, total, threads, packets, kernel, stats);
   return image;
 }
 

@@ -30,6 +30,8 @@ namespace ptvr {
 namespace raycast {
 struct WalkMesh;
 class BoundaryEntries;
+struct WalkCounters;
+enum class PacketKernel;
 }  // namespace raycast
 
 class RaycastRenderer : public Renderer {
@@ -42,6 +44,9 @@ public:
 private:
   void prepare(const Scene& scene, FrameStats& stats);
   void cull(const Scene& scene, FrameStats& stats);
+  // The frame's counters and notes.
+  void report(const TetMesh& mesh, const raycast::WalkCounters& total, int threads, bool packets,
+              raycast::PacketKernel kernel, FrameStats& stats) const;
 
   RaycastConfig config_;
   // What "prepare" built, and what it was built from.
