@@ -30,6 +30,12 @@ using test::reference;
 
 using reference::test::constantTf;
 using reference::test::cubeGridMesh;
+using reference::test::cShapedMesh;
+using reference::test::eyeInsideTheCubes;
+using reference::test::eyeInsideTheRing;
+using reference::test::ringMesh;
+using reference::test::turnedSceneFor;
+using reference::test::wavyField;
 using reference::test::peakTf;
 using reference::test::sceneFor;
 
@@ -62,12 +68,8 @@ void expectMatchesReference(const Scene& s, double maxAbs, const std::string& wh
   EXPECT_LE(d.maxAbs, maxAbs) << what << " (rmse " << d.rmse << ")";
 }
 
-double wavy(const glm::dvec3& p) {
-  return 0.5 + 0.3 * std::sin(2 * p.x) * std::cos(1.5 * p.y) + 0.1 * p.z;
-}
-
 TEST(RaycastRendererTest, KuhnGridMatchesReference) {
-  const TetMesh mesh = cubeGridMesh({5, 4, 3}, {-1.2, -1, -0.8}, 0.5, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({5, 4, 3}, {-1.2, -1, -0.8}, 0.5, [](int, int, int) { return true; }, wavyField);
   for (const bool parallel : {false, true}) {
     Scene s = sceneFor(mesh, peakTf(), 40, 32);
     s.camera.azimuth(35);
@@ -81,7 +83,7 @@ TEST(RaycastRendererTest, KuhnGridMatchesReference) {
 
 TEST(RaycastRendererTest, AxisAlignedViewsOfAGridMatchReference) {
   // Rays along grid faces and through grid edges: the knife-edge views of tests/stability.
-  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {0, 0, 0}, 0.25, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {0, 0, 0}, 0.25, [](int, int, int) { return true; }, wavyField);
   for (const bool parallel : {true, false}) {
     Scene s = sceneFor(mesh, constantTf(1.5), 33, 33);
     s.camera.parallel = parallel;
@@ -91,12 +93,8 @@ TEST(RaycastRendererTest, AxisAlignedViewsOfAGridMatchReference) {
 }
 
 TEST(RaycastRendererTest, RingReentersTheBoundary) {
-  const TetMesh mesh = cubeGridMesh({3, 3, 1}, {-1.5, -1.5, -0.5}, 1.0,
-                                    [](int i, int j, int) { return !(i == 1 && j == 1); }, wavy);
-  Scene s = sceneFor(mesh, peakTf(), 24, 24);
-  s.camera.elevation(-70);
-  s.camera.orthogonalizeViewUp();
-  s.camera.resetClippingRange(mesh.bounds());
+  const TetMesh mesh = ringMesh();
+  const Scene s = turnedSceneFor(mesh, peakTf(), 24, 24, 0, -70);
   expectMatchesReference(s, 1e-5, "ring");
   FrameStats stats;
   raycast(s, 1.f, &stats);
@@ -105,50 +103,30 @@ TEST(RaycastRendererTest, RingReentersTheBoundary) {
 }
 
 TEST(RaycastRendererTest, CShapedMeshMatchesReference) {
-  const TetMesh mesh = cubeGridMesh({3, 3, 2}, {-1.5, -1.5, -1}, 1.0,
-                                    [](int i, int j, int) { return !(j == 1 && i >= 1); },
-                                    [](const glm::dvec3& p) { return 0.5 + 0.25 * p.x - 0.2 * p.y * p.z; });
-  Scene s = sceneFor(mesh, peakTf(), 24, 20);
-  s.camera.azimuth(75);
-  s.camera.elevation(-20);
-  s.camera.orthogonalizeViewUp();
-  s.camera.resetClippingRange(mesh.bounds());
-  expectMatchesReference(s, 1e-5, "C shape");
+  const TetMesh mesh = cShapedMesh();
+  expectMatchesReference(turnedSceneFor(mesh, peakTf(), 24, 20, 75, -20), 1e-5, "C shape");
 }
 
 TEST(RaycastRendererTest, EyeInsideAndNearPlaneThroughTheMesh) {
   const TetMesh mesh = cubeGridMesh({3, 3, 3}, {0, 0, 0}, 1.0, [](int, int, int) { return true; },
                                     [](const glm::dvec3& p) { return 0.3 + 0.1 * p.x + 0.05 * p.y * p.z; });
   Scene s = sceneFor(mesh, peakTf(), 32, 24);
-  s.camera.position = {1.3, 1.6, 1.4};
-  s.camera.focalPoint = {2.5, 2.0, 0.5};
-  s.camera.viewUp = {0, 0, 1};
-  s.camera.orthogonalizeViewUp();
-  s.camera.viewAngle = 70;
-  s.camera.nearClip = 0.3;
-  s.camera.farClip = 100;
+  eyeInsideTheCubes(s.camera);
   expectMatchesReference(s, 1e-5, "eye inside");
   Scene cut = sceneFor(mesh, peakTf(), 32, 24);
   cut.camera.azimuth(30);
   cut.camera.resetClippingRange(mesh.bounds());
   cut.camera.nearClip = cut.camera.distance() - 0.7;
   expectMatchesReference(cut, 1e-5, "near plane cut");
-  const TetMesh ring = cubeGridMesh({3, 3, 1}, {-1.5, -1.5, -0.5}, 1.0,
-                                    [](int i, int j, int) { return !(i == 1 && j == 1); }, wavy);
+  const TetMesh ring = ringMesh();
   Scene r = sceneFor(ring, peakTf(), 24, 16);
-  r.camera.position = {-1.0, -1.1, 0.1};
-  r.camera.focalPoint = {1.0, 1.0, 0.0};
-  r.camera.viewUp = {0, 0, 1};
-  r.camera.orthogonalizeViewUp();
-  r.camera.viewAngle = 80;
-  r.camera.nearClip = 0.05;
-  r.camera.farClip = 50;
+  eyeInsideTheRing(r.camera);
   expectMatchesReference(r, 1e-5, "eye inside the ring");
 }
 
 TEST(RaycastRendererTest, FarFromTheOriginAndTinyScaleMatchReference) {
   for (const auto& [offset, scale] : {std::pair{1e7, 1.0}, std::pair{0.0, 1e-6}, std::pair{-3e5, 1e4}}) {
-    TetMesh mesh = cubeGridMesh({4, 3, 3}, {-1, -0.7, -0.6}, 0.5, [](int, int, int) { return true; }, wavy);
+    TetMesh mesh = cubeGridMesh({4, 3, 3}, {-1, -0.7, -0.6}, 0.5, [](int, int, int) { return true; }, wavyField);
     std::vector<glm::dvec3> world;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
       world.push_back(glm::dvec3(offset) + scale * mesh.worldPosition(std::uint32_t(v)));
@@ -164,7 +142,7 @@ TEST(RaycastRendererTest, FarFromTheOriginAndTinyScaleMatchReference) {
 }
 
 TEST(RaycastRendererTest, IsoSurfacesWithAndWithoutTheVolume) {
-  const TetMesh mesh = cubeGridMesh({4, 4, 3}, {-1, -1, -0.75}, 0.5, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({4, 4, 3}, {-1, -1, -0.75}, 0.5, [](int, int, int) { return true; }, wavyField);
   for (const bool volume : {true, false})
     for (const bool headlight : {true, false}) {
       Scene s = sceneFor(mesh, peakTf(), 36, 30);
@@ -187,7 +165,7 @@ TEST(RaycastRendererTest, IsoSurfacesWithAndWithoutTheVolume) {
 }
 
 TEST(RaycastRendererTest, EarlyTerminationLosesAtMostWhatLiesBehindTheLimit) {
-  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {-1, -1, -1}, 0.5, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {-1, -1, -1}, 0.5, [](int, int, int) { return true; }, wavyField);
   Scene s = sceneFor(mesh, constantTf(4.0), 32, 32);
   s.camera.azimuth(20);
   s.camera.elevation(10);
@@ -206,7 +184,7 @@ TEST(RaycastRendererTest, EarlyTerminationLosesAtMostWhatLiesBehindTheLimit) {
 }
 
 TEST(RaycastRendererTest, CountersAndTransparentCells) {
-  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {-1, -1, -1}, 0.5, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {-1, -1, -1}, 0.5, [](int, int, int) { return true; }, wavyField);
   Scene s = sceneFor(mesh, peakTf(), 16, 16);
   FrameStats stats;
   raycast(s, 0.99f, &stats);
@@ -256,7 +234,7 @@ TEST(RaycastRendererTest, BadSceneMessages) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no mesh"), std::string::npos);
   }
-  const TetMesh mesh = cubeGridMesh({1, 1, 1}, {0, 0, 0}, 1.0, [](int, int, int) { return true; }, wavy);
+  const TetMesh mesh = cubeGridMesh({1, 1, 1}, {0, 0, 0}, 1.0, [](int, int, int) { return true; }, wavyField);
   s = sceneFor(mesh, peakTf(), 0, 4);
   try {
     r.render(s, stats);

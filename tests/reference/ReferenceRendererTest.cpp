@@ -25,6 +25,11 @@ namespace {
 using reference::test::boxPlanes;
 using reference::test::clipRay;
 using reference::test::cubeGridMesh;
+using reference::test::cShapedMesh;
+using reference::test::eyeInsideTheCubes;
+using reference::test::eyeInsideTheRing;
+using reference::test::ringMesh;
+using reference::test::turnedSceneFor;
 using reference::test::HalfSpace;
 using reference::test::constantTf;
 using reference::test::kColour;
@@ -285,13 +290,8 @@ TEST(ReferenceRendererTest, SlabWithBreakpointsMatchesBruteForce) {
 
 TEST(ReferenceRendererTest, RingMeshReentersTheBoundary) {
   // A 3×3×1 ring of cubes (the middle one missing): rays see the mesh, the hole, the mesh.
-  const TetMesh mesh = cubeGridMesh({3, 3, 1}, {-1.5, -1.5, -0.5}, 1.0,
-                                    [](int i, int j, int) { return !(i == 1 && j == 1); },
-                                    [](const glm::dvec3& p) { return 0.5 + 0.3 * std::sin(2 * p.x) * std::cos(1.5 * p.y) + 0.1 * p.z; });
-  Scene s = sceneFor(mesh, peakTf(), 24, 24);
-  s.camera.elevation(-70);
-  s.camera.orthogonalizeViewUp();
-  s.camera.resetClippingRange(mesh.bounds());
+  const TetMesh mesh = ringMesh();
+  const Scene s = turnedSceneFor(mesh, peakTf(), 24, 24, 0, -70);
   FrameStats stats;
   const ImageRGBA img = renderReference(s, &stats);
   EXPECT_LE(maxBruteError(s, img, 2e-3), 1e-5);
@@ -302,14 +302,8 @@ TEST(ReferenceRendererTest, RingMeshReentersTheBoundary) {
 }
 
 TEST(ReferenceRendererTest, CShapedMeshMatchesBruteForce) {
-  const TetMesh mesh = cubeGridMesh({3, 3, 2}, {-1.5, -1.5, -1}, 1.0,
-                                    [](int i, int j, int) { return !(j == 1 && i >= 1); },
-                                    [](const glm::dvec3& p) { return 0.5 + 0.25 * p.x - 0.2 * p.y * p.z; });
-  Scene s = sceneFor(mesh, peakTf(), 24, 20);
-  s.camera.azimuth(75);
-  s.camera.elevation(-20);
-  s.camera.orthogonalizeViewUp();
-  s.camera.resetClippingRange(mesh.bounds());
+  const TetMesh mesh = cShapedMesh();
+  const Scene s = turnedSceneFor(mesh, peakTf(), 24, 20, 75, -20);
   EXPECT_LE(maxBruteError(s, renderReference(s), 2e-3), 1e-5);
 }
 
@@ -317,13 +311,7 @@ TEST(ReferenceRendererTest, CameraInsideTheMeshIntegratesFromTheNearPlane) {
   const TetMesh mesh = cubeGridMesh({3, 3, 3}, {0, 0, 0}, 1.0, [](int, int, int) { return true; },
                                     [](const glm::dvec3&) { return 0.5; });
   Scene s = sceneFor(mesh, constantTf(0.8, 1.0), 32, 24);
-  s.camera.position = {1.3, 1.6, 1.4};
-  s.camera.focalPoint = {2.5, 2.0, 0.5};
-  s.camera.viewUp = {0, 0, 1};
-  s.camera.orthogonalizeViewUp();
-  s.camera.viewAngle = 70;
-  s.camera.nearClip = 0.3;
-  s.camera.farClip = 100;
+  eyeInsideTheCubes(s.camera);
   EXPECT_LE(maxChordError(s, renderReference(s), boxPlanes({0, 0, 0}, {3, 3, 3}), 0.8), 1e-5);
   // And the near plane cutting through the mesh from outside.
   Scene cut = sceneFor(mesh, constantTf(0.8, 1.0), 32, 24);
@@ -334,17 +322,9 @@ TEST(ReferenceRendererTest, CameraInsideTheMeshIntegratesFromTheNearPlane) {
 }
 
 TEST(ReferenceRendererTest, CameraInsideTheRingMatchesBruteForce) {
-  const TetMesh mesh = cubeGridMesh({3, 3, 1}, {-1.5, -1.5, -0.5}, 1.0,
-                                    [](int i, int j, int) { return !(i == 1 && j == 1); },
-                                    [](const glm::dvec3& p) { return 0.5 + 0.3 * p.x * p.y; });
+  const TetMesh mesh = ringMesh([](const glm::dvec3& p) { return 0.5 + 0.3 * p.x * p.y; });
   Scene s = sceneFor(mesh, peakTf(), 24, 16);
-  s.camera.position = {-1.0, -1.1, 0.1};
-  s.camera.focalPoint = {1.0, 1.0, 0.0};
-  s.camera.viewUp = {0, 0, 1};
-  s.camera.orthogonalizeViewUp();
-  s.camera.viewAngle = 80;
-  s.camera.nearClip = 0.05;
-  s.camera.farClip = 50;
+  eyeInsideTheRing(s.camera);
   EXPECT_LE(maxBruteError(s, renderReference(s), 2e-3), 1e-5);
 }
 

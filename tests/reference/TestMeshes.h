@@ -74,6 +74,24 @@ inline TetMesh cubeGridMesh(glm::ivec3 n, glm::dvec3 lo, double h,
   return meshFrom(world, std::move(tets), scalar);
 }
 
+// The smooth field the walk tests map over their cube grids.
+inline double wavyField(const glm::dvec3& p) {
+  return 0.5 + 0.3 * std::sin(2 * p.x) * std::cos(1.5 * p.y) + 0.1 * p.z;
+}
+
+// A 3×3×1 ring of unit cubes around the z axis (the middle one missing), centred on the
+// origin: rays see the mesh, the hole, the mesh.
+inline TetMesh ringMesh(const std::function<double(const glm::dvec3&)>& scalar = wavyField) {
+  return cubeGridMesh({3, 3, 1}, {-1.5, -1.5, -0.5}, 1.0, [](int i, int j, int) { return !(i == 1 && j == 1); },
+                      scalar);
+}
+
+// A C of 3×3×2 unit cubes (the middle row open on one side), centred on the origin.
+inline TetMesh cShapedMesh() {
+  return cubeGridMesh({3, 3, 2}, {-1.5, -1.5, -1}, 1.0, [](int i, int j, int) { return !(j == 1 && i >= 1); },
+                      [](const glm::dvec3& p) { return 0.5 + 0.25 * p.x - 0.2 * p.y * p.z; });
+}
+
 // Convex polyhedron as half-spaces n·x ≤ h.
 struct HalfSpace {
   glm::dvec3 n;

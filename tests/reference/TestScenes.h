@@ -38,4 +38,38 @@ inline Scene sceneFor(const TetMesh& mesh, const TransferFunction& tf, int w, in
   return s;
 }
 
+// sceneFor, the camera turned by an azimuth and an elevation, the clipping range refitted.
+inline Scene turnedSceneFor(const TetMesh& mesh, const TransferFunction& tf, int w, int h, double azimuth,
+                            double elevation) {
+  Scene s = sceneFor(mesh, tf, w, h);
+  s.camera.azimuth(azimuth);
+  s.camera.elevation(elevation);
+  s.camera.orthogonalizeViewUp();
+  s.camera.resetClippingRange(mesh.bounds());
+  return s;
+}
+
+// The eye inside the 3×3×3 grid of unit cubes at the origin, looking across it, the near
+// plane 0.3 ahead.
+inline void eyeInsideTheCubes(Camera& c) {
+  c.position = {1.3, 1.6, 1.4};
+  c.focalPoint = {2.5, 2.0, 0.5};
+  c.viewUp = {0, 0, 1};
+  c.orthogonalizeViewUp();
+  c.viewAngle = 70;
+  c.nearClip = 0.3;
+  c.farClip = 100;
+}
+
+// The eye inside ringMesh (TestMeshes.h), in one of its cubes, looking across the hole.
+inline void eyeInsideTheRing(Camera& c) {
+  c.position = {-1.0, -1.1, 0.1};
+  c.focalPoint = {1.0, 1.0, 0.0};
+  c.viewUp = {0, 0, 1};
+  c.orthogonalizeViewUp();
+  c.viewAngle = 80;
+  c.nearClip = 0.05;
+  c.farClip = 50;
+}
+
 }  // namespace ptvr::reference::test
