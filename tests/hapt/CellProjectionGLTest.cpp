@@ -109,13 +109,7 @@ TEST_P(CellProjectionGLTest, CameraInsideTheMesh) {
   const TetMesh mesh = block(6);
   Scene scene = test::turnedScene(mesh, 80, 0, 0);
   scene.tf = peaks();
-  scene.camera.position = glm::dvec3(0.4, 0.55, 0.45);
-  scene.camera.focalPoint = glm::dvec3(0.9, 0.3, 0.1);
-  scene.camera.viewUp = glm::dvec3(0, 0, 1);
-  scene.camera.orthogonalizeViewUp();
-  scene.camera.viewAngle = 60;
-  scene.camera.nearClip = 0.01;
-  scene.camera.farClip = 10;
+  test::eyeInsideTheUnitCube(scene.camera);
   expectProjectionsAgree(scene, {.backend = GetParam()}, "camera inside");
 }
 

@@ -172,13 +172,7 @@ TEST_P(HaptRendererGLTest, CameraInsideTheMesh) {
   // the near plane to the far side of the box.
   const TetMesh mesh = cubeBlock(4, {0, 0, 0});
   Scene scene = makeScene(mesh, false, 1.5, {1.0, 1.0, 1.0});
-  scene.camera.position = glm::dvec3(0.4, 0.55, 0.45);
-  scene.camera.focalPoint = glm::dvec3(0.9, 0.3, 0.1);
-  scene.camera.viewUp = glm::dvec3(0, 0, 1);
-  scene.camera.orthogonalizeViewUp();
-  scene.camera.viewAngle = 60;
-  scene.camera.nearClip = 0.01;
-  scene.camera.farClip = 10;
+  test::eyeInsideTheUnitCube(scene.camera);
   for (HaptInterpolation mode : {HaptInterpolation::Exact, HaptInterpolation::Hapt}) {
     HaptRenderer renderer({.backend = GetParam(), .interpolation = mode});
     FrameStats stats;
