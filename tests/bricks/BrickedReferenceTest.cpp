@@ -15,6 +15,7 @@
 #include "BrickChecks.h"
 #include "bricks/BrickPartition.h"
 #include "core/Camera.h"
+#include "core/ImageComposite.h"
 #include "image/ImageCompare.h"
 #include "image/ImageIO.h"
 #include "io/MeshReader.h"
@@ -42,14 +43,6 @@ TransferFunction peakedTf(const TetMesh& m) {
                           unit);
 }
 
-// dst = front + (1 − α_front)·dst, per premultiplied pixel.
-void compositeOver(ImageRGBA& dst, const ImageRGBA& front) {
-  for (std::size_t i = 0; i < dst.pixels.size(); i += 4) {
-    const float keep = 1.f - front.pixels[i + 3];
-    for (int k = 0; k < 4; ++k) dst.pixels[i + std::size_t(k)] = front.pixels[i + std::size_t(k)] + keep * dst.pixels[i + std::size_t(k)];
-  }
-}
-
 void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t brickCells,
                                const std::string& name) {
   const BrickPartition p = partitionMesh(mesh, makeBudget({brickCells, std::nullopt}));
@@ -62,10 +55,13 @@ void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t 
     scene.tf = peakedTf(*mesh);
     FrameStats stats;
     const ImageRGBA whole = renderer.render(scene, stats);
+    // Back to front: each brick's image goes over what lies behind it.
     ImageRGBA bricked(kSize, kSize);
     for (std::size_t b : p.backToFront(scene.camera)) {
       scene.mesh = p.bricks[b].mesh.get();
-      compositeOver(bricked, renderer.render(scene, stats));
+      ImageRGBA front = renderer.render(scene, stats);
+      compositeBehind(front, bricked, PixelRect::whole(kSize, kSize));
+      bricked = std::move(front);
     }
     const ImageDiff d = compareImages(whole, bricked);
     std::printf("%s %s: RMSE %.3g, max %.3g\n", name.c_str(), parallel ? "parallel" : "perspective", d.rmse,
