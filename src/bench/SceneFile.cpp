@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bricks/BrickBudget.h"
 #include "core/Error.h"
 #include "core/IsoSurface.h"
 #include "core/JoinNames.h"
 #include "io/TransferFunctionFile.h"
 #include "scene/IsoOptionText.h"
+#include "scene/OptionTable.h"
 
 namespace ptvr::bench {
 
@@ -277,17 +277,20 @@ void apply(const Where& w, const std::string& key, const json& v, BenchScene& s,
     }
   } else if (key == "static_frames") {
     s.staticFrames = int(wholeNumber(w, key, v, 1000));
-  } else if (key == "brick_cells") {
-    view.rendererOptions.bricks.brickCells = std::size_t(wholeNumber(w, key, v, 1'000'000'000'000));
-    if (*view.rendererOptions.bricks.brickCells == 0) throw Error(w.at(key) + ": a brick needs at least one cell");
-  } else if (key == "gpu_memory") {
-    const std::string size = string(w, key, v);
-    try {
-      (void)bricks::parseByteSize("--gpu-memory", size);
-    } catch (const Error& e) {
-      throw Error(w.at(key) + ": " + e.what());
-    }
-    view.rendererOptions.bricks.gpuMemory = size;
+  } else if (key == "brick_cells" || key == "gpu_memory") {
+    // Read and checked by the command line's rows (scene/OptionTable.h), named here.
+    const std::string text =
+        key == "brick_cells" ? std::to_string(wholeNumber(w, key, v, 1'000'000'000'000'000)) : string(w, key, v);
+    std::string option = key;
+    std::replace(option.begin(), option.end(), '_', '-');
+    for (const scene::BrickOptionRow& row : scene::brickOptionRows())
+      if (row.key == option) {
+        try {
+          row.set(view.rendererOptions.bricks, text);
+        } catch (const Error& e) {
+          throw Error(w.at(key) + ": " + e.what());
+        }
+      }
   } else if (key == "orbit") {
     s.orbit = number(w, key, v);
     if (!(std::abs(s.orbit) <= 180))

@@ -279,7 +279,7 @@ TEST(BenchSceneFileTest, BrickKeysSizeTheScenesBricks) {
   EXPECT_EQ(scenes[0].view.rendererOptions.bricks.brickCells, std::optional<std::size_t>(5000));
   EXPECT_EQ(scenes[1].view.rendererOptions.bricks.gpuMemory, std::optional<std::string>("256M"));
   EXPECT_EQ(errorOf(R"([{"name": "a", "mesh": "m.vtu", "brick_cells": 0}])"),
-            "scenes.json: scene 'a': key 'brick_cells': a brick needs at least one cell");
+            "scenes.json: scene 'a': key 'brick_cells': --brick-cells: '0' must be a whole number of cells, 1 or more");
   EXPECT_NE(errorOf(R"([{"name": "a", "mesh": "m.vtu", "gpu_memory": "lots"}])")
                 .find("scenes.json: scene 'a': key 'gpu_memory': --gpu-memory: 'lots' is not a size"),
             std::string::npos);
