@@ -13,11 +13,10 @@
 #include <string>
 
 #include "BrickChecks.h"
+#include "BrickedImages.h"
 #include "bricks/BrickPartition.h"
 #include "core/Camera.h"
 #include "core/ImageComposite.h"
-#include "image/ImageCompare.h"
-#include "image/ImageIO.h"
 #include "io/MeshReader.h"
 #include "reference/ReferenceRenderer.h"
 #include "../common/TestScene.h"
@@ -25,23 +24,7 @@
 namespace ptvr::bricks {
 namespace {
 
-// The bound of the issue: float noise of the compositing.
-constexpr double kMaxRmse = 1e-5;
 constexpr int kSize = 96;
-
-// A ramp with a narrow opacity peak at the middle of the range.
-TransferFunction peakedTf(const TetMesh& m) {
-  const ScalarRange r = m.range(0);
-  const double w = r.hi - r.lo, mid = r.lo + 0.55 * w;
-  const Bounds& b = m.bounds();
-  const double unit = 2 * b.radius() / std::cbrt(double(m.cellCount()));
-  return TransferFunction({{r.lo, {0, 0, 1}, 0.05},
-                           {mid - 0.03 * w, {0, 1, 0}, 0.05},
-                           {mid, {1, 1, 0}, 2.0},
-                           {mid + 0.03 * w, {1, 0, 0}, 0.1},
-                           {r.hi, {1, 0, 0}, 0.3}},
-                          unit);
-}
 
 void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t brickCells,
                                const std::string& name) {
@@ -52,7 +35,7 @@ void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t 
   ReferenceRenderer renderer;
   for (bool parallel : {false, true}) {
     Scene scene = test::turnedScene(*mesh, kSize, 30, 25, parallel);
-    scene.tf = peakedTf(*mesh);
+    scene.tf = test::peakedTf(*mesh);
     FrameStats stats;
     const ImageRGBA whole = renderer.render(scene, stats);
     // Back to front: each brick's image goes over what lies behind it.
@@ -63,20 +46,7 @@ void expectBricksRenderTheMesh(std::shared_ptr<const TetMesh> mesh, std::size_t 
       compositeBehind(front, bricked, PixelRect::whole(kSize, kSize));
       bricked = std::move(front);
     }
-    const ImageDiff d = compareImages(whole, bricked);
-    std::printf("%s %s: RMSE %.3g, max %.3g\n", name.c_str(), parallel ? "parallel" : "perspective", d.rmse,
-                d.maxAbs);
-    double alpha = 0;
-    for (std::size_t i = 3; i < whole.pixels.size(); i += 4) alpha += whole.pixels[i];
-    EXPECT_GT(alpha / double(kSize * kSize), 0.05) << name << ": the image shows something";
-    EXPECT_LE(d.rmse, kMaxRmse) << name << (parallel ? " parallel" : " perspective") << ": max "
-                                << d.maxAbs << " at " << d.worstX << "," << d.worstY;
-    if (d.rmse > kMaxRmse) {
-      const std::string base = std::string(PTVR_TEST_OUTPUT) + "/bricks_" + name + (parallel ? "_parallel" : "");
-      writeImage(whole, base + "_whole.png");
-      writeImage(bricked, base + "_bricked.png");
-      writeImage(diffImage(whole, bricked, 100), base + "_diff.png");
-    }
+    test::expectBrickedEqualsWhole(whole, bricked, name + (parallel ? "_parallel" : "_perspective"), 0.05);
   }
 }
 

@@ -12,9 +12,8 @@
 #include <string>
 
 #include "BrickChecks.h"
+#include "BrickedImages.h"
 #include "core/Camera.h"
-#include "image/ImageCompare.h"
-#include "image/ImageIO.h"
 #include "io/MeshReader.h"
 #include "render/BrickedRenderer.h"
 #include "render/Counters.h"
@@ -26,9 +25,6 @@
 namespace ptvr {
 namespace {
 
-// Float noise: compositing in a different order, and a cut cell's segment integrated as
-// two pieces.
-constexpr double kMaxRmse = 1e-5;
 constexpr int kSize = 96;
 
 struct Mode {
@@ -47,18 +43,6 @@ std::vector<Mode> modes() {
           {"hapt", {{"interp", "exact"}, {"integrate", "ppi"}}, "hapt_exact", "mpvonc"}};
 }
 
-TransferFunction peakedTf(const TetMesh& m, double scale = 1) {
-  const ScalarRange r = m.range(0);
-  const double w = r.hi - r.lo, mid = r.lo + 0.55 * w;
-  const double unit = 2 * m.bounds().radius() / std::cbrt(double(m.cellCount()));
-  return TransferFunction({{r.lo, {0, 0, 1}, 0.05 * scale},
-                           {mid - 0.03 * w, {0, 1, 0}, 0.05 * scale},
-                           {mid, {1, 1, 0}, 2.0 * scale},
-                           {mid + 0.03 * w, {1, 0, 0}, 0.1 * scale},
-                           {r.hi, {1, 0, 0}, 0.3 * scale}},
-                          unit);
-}
-
 std::unique_ptr<Renderer> make(const Mode& mode, bricks::BudgetOptions budget = {}) {
   registerBuiltinRenderers();
   RendererOptions o;
@@ -71,18 +55,7 @@ std::unique_ptr<Renderer> make(const Mode& mode, bricks::BudgetOptions budget = 
 bricks::BudgetOptions cells(std::size_t n) { return {n, std::nullopt}; }
 
 void expectSame(const ImageRGBA& whole, const ImageRGBA& bricked, const std::string& what) {
-  const ImageDiff d = compareImages(whole, bricked);
-  std::printf("%s: RMSE %.3g, max %.3g\n", what.c_str(), d.rmse, d.maxAbs);
-  double alpha = 0;
-  for (std::size_t i = 3; i < whole.pixels.size(); i += 4) alpha += whole.pixels[i];
-  EXPECT_GT(alpha / double(whole.width * whole.height), 0.02) << what << ": the image shows something";
-  EXPECT_LE(d.rmse, kMaxRmse) << what << ": max " << d.maxAbs << " at " << d.worstX << "," << d.worstY;
-  if (d.rmse > kMaxRmse) {
-    const std::string base = std::string(PTVR_TEST_OUTPUT) + "/bricked_" + what;
-    writeImage(whole, base + "_whole.png");
-    writeImage(bricked, base + "_bricked.png");
-    writeImage(diffImage(whole, bricked, 100), base + "_diff.png");
-  }
+  test::expectBrickedEqualsWhole(whole, bricked, what, 0.02);
 }
 
 // Each mode draws `scene` whole and in bricks of `brickCells` (at least `minBricks`).
@@ -109,7 +82,7 @@ TEST(BrickedRendererGL, PostInPerspectiveAndParallel) {
   const TetMesh& mesh = *postMesh();
   for (bool parallel : {false, true}) {
     Scene scene = test::turnedScene(mesh, kSize, 30, 25, parallel);
-    scene.tf = peakedTf(mesh);
+    scene.tf = test::peakedTf(mesh);
     expectBricksDrawTheMesh(scene, cells(mesh.cellCount() / 8), parallel ? "post_parallel" : "post");
   }
 }
@@ -117,7 +90,7 @@ TEST(BrickedRendererGL, PostInPerspectiveAndParallel) {
 TEST(BrickedRendererGL, TheTurnedGridIsClippedEverywhere) {
   const TetMesh mesh = test::turnedGrid(10);
   Scene scene = test::turnedScene(mesh, kSize, -40, 35);
-  scene.tf = peakedTf(mesh);
+  scene.tf = test::peakedTf(mesh);
   expectBricksDrawTheMesh(scene, cells(mesh.cellCount() / 6), "turned_grid");
 }
 
@@ -134,14 +107,14 @@ TEST(BrickedRendererGL, TheEyeInsideTheMesh) {
   scene.camera.nearClip = 1e-3 * b.radius();
   scene.camera.farClip = 4 * b.radius();
   scene.camera.viewAngle = 70;
-  scene.tf = peakedTf(mesh, 0.3);
+  scene.tf = test::peakedTf(mesh, 0.3);
   expectBricksDrawTheMesh(scene, cells(mesh.cellCount() / 8), "eye_inside");
 }
 
 TEST(BrickedRendererGL, StreamedBricksDrawTheSameImageEveryFrame) {
   const TetMesh& mesh = *postMesh();
   Scene scene = test::turnedScene(mesh, kSize, 30, 25);
-  scene.tf = peakedTf(mesh);
+  scene.tf = test::peakedTf(mesh);
   const double whole = bricks::GpuFootprint::bytes(mesh.cellCount(), mesh.vertexCount());
   // Resident room for about half the mesh: bricks of a quarter, one stays, the rest stream.
   const bricks::BudgetOptions budget{std::nullopt, std::to_string(std::size_t(whole / 2))};
@@ -167,7 +140,7 @@ TEST(BrickedRendererGL, StreamedBricksDrawTheSameImageEveryFrame) {
 TEST(BrickedRendererGL, ANewTimeStepIsDrawnFromItsOwnValues) {
   TetMesh mesh = testing::benchGrid(10);
   Scene scene = test::turnedScene(mesh, kSize, 30, 25);
-  scene.tf = peakedTf(mesh);
+  scene.tf = test::peakedTf(mesh);
   const Mode mode{"raycast", {}, "raycast"};
   auto bricked = make(mode, cells(mesh.cellCount() / 4));
   FrameStats first;
@@ -184,7 +157,7 @@ TEST(BrickedRendererGL, ANewTimeStepIsDrawnFromItsOwnValues) {
 TEST(BrickedRendererGL, AMeshWithinTheBudgetIsDrawnWhole) {
   const TetMesh& mesh = *postMesh();
   Scene scene = test::turnedScene(mesh, kSize, 30, 25);
-  scene.tf = peakedTf(mesh);
+  scene.tf = test::peakedTf(mesh);
   const Mode mode{"raycast", {}, "raycast"};
   FrameStats plainStats, stats;
   const ImageRGBA plain = make(mode)->render(scene, plainStats);
