@@ -3,7 +3,7 @@
 // compositing (and the test of whether the brick is hidden) touches only those. GL-free.
 #include "bricks/BrickPartition.h"
 #include "core/Camera.h"
-#include "core/ImageComposite.h"
+#include "core/Image.h"
 
 namespace ptvr::bricks {
 

@@ -5,22 +5,9 @@
 //   out = front + (1 − α_front)·behind     (Porter & Duff 1984)
 // per channel, alpha included; it is associative, so compositing the parts front to back
 // or back to front gives the same image up to float rounding. GL-free.
-#include <algorithm>
-
 #include "core/Image.h"
 
 namespace ptvr {
-
-// Pixels [x0, x1) × [y0, y1), row 0 at the top.
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  static PixelRect whole(int width, int height) { return {0, 0, width, height}; }
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  PixelRect clampedTo(int width, int height) const {
-    return {std::clamp(x0, 0, width), std::clamp(y0, 0, height), std::clamp(x1, 0, width),
-            std::clamp(y1, 0, height)};
-  }
-};
 
 // `acc` lies in front of `behind` (front-to-back compositing): acc ← acc + (1 − α_acc)·behind,
 // within `rect` (pixels outside it keep acc: `behind` is empty there). Same sizes, or Error.

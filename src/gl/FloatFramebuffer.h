@@ -4,7 +4,6 @@
 #include <glm/vec4.hpp>
 
 #include "core/Image.h"
-#include "core/ImageComposite.h"
 #include "gl/Handles.h"
 
 namespace ptvr {

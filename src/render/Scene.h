@@ -7,7 +7,6 @@
 
 #include "core/Camera.h"
 #include "core/Image.h"
-#include "core/ImageComposite.h"
 #include "core/IsoSurface.h"
 #include "core/TetMesh.h"
 #include "core/TransferFunction.h"
