@@ -145,9 +145,6 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
 
   const ImageRGBA* front = frontOf(scene, config_.maxOpacity);
-  auto behindFront = [m = config_.maxOpacity](raycast::WalkRay& ray, float alphaFront) {
-    startBehind(ray, alphaFront, m);
-  };
 
   ImageRGBA image(scene.width, scene.height);
   // Only the pixels the scene asks for (a brick's: Scene::region); the rest stay empty.
@@ -183,7 +180,7 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
         for (int x = x0; x < x1; ++x) {
           raycast::WalkRay& ray = rays[n++];
           ray = walk.toWalk(localCamera.pixelRay(x, y, scene.width, scene.height));
-          if (front) behindFront(ray, front->at(x, y)[3]);
+          if (front) startBehind(ray, front->at(x, y)[3], config_.maxOpacity);
         }
       if (packets) {
         raycast::tracePacketed(walk, rays, n, colours, counters, kernel);
