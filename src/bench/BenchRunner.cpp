@@ -314,8 +314,8 @@ SceneResult runPlaybackScene(const BenchScene& bs, const std::vector<BenchMode>&
   refScene.mesh = &lastMesh;
   refScene.array = 0;
   ReferenceInputs inputs;
-  inputs.mesh = identifyFile(series.step(last).path);
-  inputs.q = identifyFile(bs.view.mesh.qFile);
+  inputs.mesh = io::identifyFile(series.step(last).path, "bench");
+  inputs.q = io::identifyFile(bs.view.mesh.qFile, "bench");
   inputs.format = bs.view.mesh.format;
   inputs.timeStep = 0;
   inputs.array = sr.array;
@@ -417,8 +417,8 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
     sr.volume = scene.volume;
 
     ReferenceInputs inputs;
-    inputs.mesh = identifyFile(bs.view.mesh.path);
-    inputs.q = identifyFile(bs.view.mesh.qFile);
+    inputs.mesh = io::identifyFile(bs.view.mesh.path, "bench");
+    inputs.q = io::identifyFile(bs.view.mesh.qFile, "bench");
     inputs.format = bs.view.mesh.format;
     inputs.timeStep = bs.view.mesh.timeStep;
     inputs.array = sr.array;

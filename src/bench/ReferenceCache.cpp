@@ -19,21 +19,6 @@ namespace ptvr::bench {
 
 namespace fs = std::filesystem;
 
-FileIdentity identifyFile(const std::string& path) {
-  FileIdentity id;
-  if (path.empty()) return id;
-  std::error_code ec;
-  const fs::path abs = fs::absolute(path, ec).lexically_normal();
-  id.path = ec ? path : abs.string();
-  id.size = fs::file_size(path, ec);
-  if (ec) throw Error("bench: cannot read " + path + ": " + ec.message());
-  const auto t = fs::last_write_time(path, ec);
-  if (ec) throw Error("bench: cannot read the modification time of " + path + ": " + ec.message());
-  id.mtimeNs = std::int64_t(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count());
-  return id;
-}
-
 namespace {
 
 std::string num(double v) {

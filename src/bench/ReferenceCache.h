@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/Image.h"
+#include "io/FileIdentity.h"
 #include "render/Scene.h"
 
 namespace ptvr::bench {
@@ -18,13 +19,7 @@ namespace ptvr::bench {
 // Bump when the reference renderer's output changes, so old caches are not reused.
 inline constexpr int kReferenceVersion = 1;
 
-struct FileIdentity {
-  std::string path;  // absolute, normalised; empty for "no file"
-  std::uintmax_t size = 0;
-  std::int64_t mtimeNs = 0;
-};
-// Throws Error naming the file when it cannot be read; "" gives an empty identity.
-FileIdentity identifyFile(const std::string& path);
+using io::FileIdentity;
 
 struct ReferenceInputs {
   FileIdentity mesh, q;

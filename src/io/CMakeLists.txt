@@ -15,7 +15,7 @@ target_sources(ptvr_io PRIVATE Series.cpp PvdScanner.cpp FilePattern.cpp)
 # blocks in parallel):
 # whole meshes (VtuAppendedReader, the .vtu reader's fast path) and a series step's
 # scalar block when its topology is stored as the base step's.
-target_sources(ptvr_io PRIVATE VtuAppendedData.cpp VtuAppendedReader.cpp MappedFile.cpp)
+target_sources(ptvr_io PRIVATE VtuAppendedData.cpp VtuAppendedReader.cpp MappedFile.cpp FileIdentity.cpp)
 target_link_libraries(ptvr_io PRIVATE PkgConfig::LIBDEFLATE OpenMP::OpenMP_CXX)
 
 # Transfer functions from ParaView preset JSON, and the presets shipped inside ptvr
