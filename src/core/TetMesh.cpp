@@ -43,18 +43,22 @@ void TetMesh::setWorldPositions(const float* xyz, std::size_t count) {
   invalidate();
 }
 
-std::size_t TetMesh::arrayIndex(const std::string& name) const {
+std::size_t findArray(const std::vector<std::string>& names, const std::string& name, const std::string& source) {
   if (name.empty()) {
-    if (arrays.empty())
-      throw Error("TetMesh: " + sourcePath + " has no point scalar array to render");
+    if (names.empty()) throw Error("TetMesh: " + source + " has no point scalar array to render");
     return 0;
   }
-  for (std::size_t i = 0; i < arrays.size(); ++i)
-    if (arrays[i].name == name) return i;
-  std::string names;
-  for (const auto& a : arrays) names += (names.empty() ? "" : ", ") + a.name;
-  throw Error("--array: " + sourcePath + " has no point array '" + name +
-              "'; it has: " + (names.empty() ? "(none)" : names));
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw Error("--array: " + source + " has no point array '" + name + "'; it has: " + (list.empty() ? "(none)" : list));
+}
+
+std::size_t TetMesh::arrayIndex(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto& a : arrays) names.push_back(a.name);
+  return findArray(names, name, sourcePath);
 }
 
 void TetMesh::validate() const {
@@ -227,6 +231,29 @@ void TetMesh::buildAdjacency() const {
 const std::vector<std::array<std::int32_t, 4>>& TetMesh::neighbors() const {
   if (!neighbors_) buildAdjacency();
   return *neighbors_;
+}
+
+void TetMesh::adoptAdjacency(std::vector<std::array<std::int32_t, 4>> neighbors, std::size_t nonManifoldFaces) {
+  if (neighbors.size() != tets.size())
+    throw Error("TetMesh: " + sourcePath + ": an adjacency of " + std::to_string(neighbors.size()) +
+                " cells for " + std::to_string(tets.size()) + " cells");
+  // The boundary as buildAdjacency lists it: every face without a neighbour, of the cells
+  // that take part (no repeated vertex), by cell then face.
+  std::vector<BoundaryFace> boundary;
+  for (std::size_t c = 0; c < tets.size(); ++c) {
+    if (repeatsVertex(tets[c])) continue;
+    for (int f = 0; f < 4; ++f)
+      if (neighbors[c][std::size_t(f)] == kBoundary)
+        boundary.push_back({static_cast<std::uint32_t>(c), static_cast<std::uint8_t>(f)});
+  }
+  neighbors_ = std::move(neighbors);
+  boundary_ = std::move(boundary);
+  nonManifold_ = nonManifoldFaces;
+}
+
+std::size_t TetMesh::nonManifoldFaces() const {
+  if (!neighbors_) buildAdjacency();
+  return nonManifold_;
 }
 
 const std::vector<BoundaryFace>& TetMesh::boundaryFaces() const {

@@ -46,6 +46,11 @@ struct ScalarRange {
   bool constant() const { return lo == hi; }
 };
 
+// Index of the array called `name` among `names` (empty: the first); throws Error naming
+// `source` and listing the names when there is none. TetMesh::arrayIndex and
+// MeshSummary::arrayIndex (core/MeshSummary.h) both ask it.
+std::size_t findArray(const std::vector<std::string>& names, const std::string& name, const std::string& source);
+
 struct BoundaryFace {
   std::uint32_t cell;
   std::uint8_t face;  // 0..3, opposite vertex
@@ -109,6 +114,13 @@ public:
   // Per-vertex gradients of arrays[array] (core/VertexGradients.h), computed on first
   // use and cached until the array's revision changes or invalidate().
   const std::vector<glm::vec3>& vertexGradients(std::size_t array) const;
+
+  // Takes `neighbors` as this mesh's adjacency instead of building it (a brick cache
+  // stored it, bricks/BrickCache.h): neighbors()[c][f] as TetMesh builds it, with
+  // `nonManifoldFaces` faces shared by more than two cells. The boundary follows from it.
+  // Throws Error when the count is not one entry per cell.
+  void adoptAdjacency(std::vector<std::array<std::int32_t, 4>> neighbors, std::size_t nonManifoldFaces);
+  std::size_t nonManifoldFaces() const;  // builds the adjacency when needed
 
   // Drops every cached derived quantity (call after editing the primary data).
   void invalidate();

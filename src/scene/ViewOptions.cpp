@@ -1,6 +1,7 @@
 #include "scene/ViewOptions.h"
 
 #include <cmath>
+#include <functional>
 
 #include "core/Error.h"
 #include "io/TransferFunctionFile.h"
@@ -52,10 +53,12 @@ void checkTfRange(const std::string& tfRange, const TfOptions& tf) {
     throw Error("--tf-range global: contradicts --scalar-range (which fixes the range)");
 }
 
-Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
-  Scene scene;
-  scene.mesh = &mesh;
-  scene.array = mesh.arrayIndex(view.mesh.array);
+namespace {
+
+// The scene for a mesh of these bounds and cells whose mapped array (scene.array, set by
+// the caller) has the range `range()` (asked only when a preset is fitted to the data).
+Scene makeSceneFor(Scene scene, const Bounds& b, std::size_t cellCount, const std::function<ScalarRange()>& range,
+                   const ViewOptions& view) {
   std::tie(scene.width, scene.height) = parseSize("--size", view.size);
 
   // Transfer function: a shipped preset is defined on [0,1] and fitted to the data range
@@ -77,14 +80,13 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
     if (!(lo <= hi)) throw Error("--scalar-range: '" + *t.scalarRange + "': lo must not exceed hi");
     scene.tf.rescale(lo, hi);
   } else if (isPreset) {
-    const auto r = mesh.range(scene.array);
+    const auto r = range();
     scene.tf.rescale(r.lo, r.hi);
   }
-  const Bounds& b = mesh.bounds();
   if (t.unitDistance) {
     scene.tf.setUnitDistance(*t.unitDistance);
   } else {
-    const double cells = std::max<double>(1.0, double(mesh.cellCount()));
+    const double cells = std::max<double>(1.0, double(cellCount));
     const double diag = 2.0 * b.radius();
     scene.tf.setUnitDistance(diag > 0 ? diag / std::cbrt(cells) : 1.0);
   }
@@ -133,6 +135,24 @@ Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
   if (!scene.volume && scene.isoSurfaces.empty())
     throw Error("--volume off: there is nothing to draw without --iso");
   return scene;
+}
+
+}  // namespace
+
+Scene makeScene(const TetMesh& mesh, const ViewOptions& view) {
+  Scene scene;
+  scene.mesh = &mesh;
+  scene.array = mesh.arrayIndex(view.mesh.array);
+  const std::size_t array = scene.array;
+  return makeSceneFor(std::move(scene), mesh.bounds(), mesh.cellCount(), [&] { return mesh.range(array); }, view);
+}
+
+Scene makeScene(const MeshSummary& summary, const ViewOptions& view) {
+  Scene scene;
+  scene.array = summary.arrayIndex(view.mesh.array);
+  const std::size_t array = scene.array;
+  return makeSceneFor(std::move(scene), summary.bounds, summary.cells, [&] { return summary.ranges.at(array); },
+                      view);
 }
 
 }  // namespace ptvr::scene

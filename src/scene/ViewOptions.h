@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/MeshSummary.h"
 #include "core/TetMesh.h"
 #include "io/MeshReader.h"
 #include "io/Series.h"
@@ -81,6 +82,9 @@ SeriesOptions seriesOptions(const MeshOptions& mesh);
 void checkTfRange(const std::string& tfRange, const TfOptions& tf);
 // Builds the scene for `mesh` from the options; throws Error naming the option at fault.
 Scene makeScene(const TetMesh& mesh, const ViewOptions& view);
+// The same for a mesh known by its summary (bricks on disk, bricks/BrickCache.h): the
+// scene's mesh is null; the caller points Scene::bricks at the bricks.
+Scene makeScene(const MeshSummary& summary, const ViewOptions& view);
 // The renderer options the command line asked for, with rendererParams as
 // RendererOptions::params (only those given: the renderer's defaults stand otherwise).
 RendererOptions makeRendererOptions(const ViewOptions& view);
