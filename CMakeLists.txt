@@ -33,6 +33,7 @@ find_package(PNG REQUIRED)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # .vtu appended zlib blocks: libdeflate inflates whole buffers about twice as fast as zlib.
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 if(PTVR_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

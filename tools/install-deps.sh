@@ -14,6 +14,8 @@ packages=(
   libvtk9-dev
   # .vtu appended data (meshes, and a series step's scalars) inflated by ptvr itself
   libdeflate-dev
+  # the brick cache's checksums (XXH3)
+  libxxhash-dev
   # transfer-function presets and bench scenes (JSON), command-line parsing
   nlohmann-json3-dev libcli11-dev
   # images: PNG and OpenEXR through their own libraries (start-up cost: README)

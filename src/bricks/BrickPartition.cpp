@@ -170,6 +170,8 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
         Brick b;
         if (w.made) w.made->sourcePath = source + "#brick" + std::to_string(p.bricks.size());
         b.mesh = std::move(w.mesh);
+        b.cells = b.mesh->cellCount();
+        b.vertices = b.mesh->vertexCount();
         b.lo = p.origin + glm::dvec3(w.box.lo);
         b.hi = p.origin + glm::dvec3(w.box.hi);
         p.nodes[std::size_t(w.node)].brick = int(p.bricks.size());
@@ -203,8 +205,8 @@ BrickPartition partitionMesh(std::shared_ptr<const TetMesh> mesh, const Budget& 
   }
   progress.advance(kPerLevel * std::uint64_t(levels) + 1);  // clamped: the end
   for (std::size_t b = 0; b < p.bricks.size(); ++b) {
-    p.stats.cells += p.bricks[b].mesh->cellCount();
-    p.stats.vertices += p.bricks[b].mesh->vertexCount();
+    p.stats.cells += p.bricks[b].cells;
+    p.stats.vertices += p.bricks[b].vertices;
   }
   p.stats.seconds = secondsSince(t0);
   return p;

@@ -28,8 +28,21 @@
 namespace ptvr::bricks {
 
 struct Brick {
-  std::shared_ptr<const TetMesh> mesh;
-  glm::dvec3 lo{0.0}, hi{0.0};  // its k-d box, world coordinates
+  std::shared_ptr<const TetMesh> mesh;  // null while it is on disk (BrickPartition::store)
+  glm::dvec3 lo{0.0}, hi{0.0};          // its k-d box, world coordinates
+  std::size_t cells = 0, vertices = 0;  // its mesh's counts
+};
+
+// Where the bricks of a partition live when they are not held in memory (a brick cache on
+// disk, bricks/BrickCache.h): load() reads one brick's mesh. Safe to call from several
+// threads at once (reader threads, bricks/BrickPrefetch.h).
+class BrickStore {
+public:
+  virtual ~BrickStore() = default;
+  // Throws Error naming the brick and the file when it cannot be read or is corrupt.
+  virtual std::shared_ptr<const TetMesh> load(std::size_t brick) const = 0;
+  // The bytes load() reads for it.
+  virtual std::size_t bytes(std::size_t brick) const = 0;
 };
 
 // A node of the k-d tree: an inner node splits at positions[axis] == split (local
@@ -66,6 +79,10 @@ public:
   std::vector<KdNode> nodes;  // nodes[0] is the root
   glm::dvec3 origin{0.0};     // the source mesh's origin (nodes' splits are relative to it)
   PartitionStats stats;
+  std::shared_ptr<const BrickStore> store;  // null: every brick holds its mesh
+
+  // Brick `b`'s mesh: the one it holds, or the store's (read now).
+  std::shared_ptr<const TetMesh> mesh(std::size_t b) const { return bricks[b].mesh ? bricks[b].mesh : store->load(b); }
 
   // Brick indices in back-to-front order for `camera`: exact for disjoint boxes. At each
   // node, the child on the far side of the plane from the eye (perspective) or along the

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "bricks/BrickResidency.h"
 #include "bricks/PlaneSplit.h"
 #include "io/NumberFormat.h"
 
@@ -13,6 +14,7 @@ namespace ptvr::bricks {
 
 namespace {
 
+using io::mib;
 using io::withCommas;
 
 // Bricks listed one by one up to this many; above it, the smallest, median and largest.
@@ -23,8 +25,6 @@ std::string num(double v, const char* format = "%.6g") {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
-
-std::string mib(double bytes) { return num(bytes / (1024.0 * 1024.0), "%.1f") + " MiB"; }
 
 std::string box(const Brick& b) {
   return "x [" + num(b.lo.x) + ", " + num(b.hi.x) + "] y [" + num(b.lo.y) + ", " + num(b.hi.y) +
@@ -54,9 +54,9 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
   std::vector<std::size_t> counts;
   double hostBytes = 0, gpuBytes = 0, largestGpu = 0;
   for (const Brick& b : partition.bricks) {
-    counts.push_back(b.mesh->cellCount());
-    hostBytes += double(b.mesh->hostBytes());
-    const double gpu = GpuFootprint::bytes(b.mesh->cellCount(), b.mesh->vertexCount());
+    counts.push_back(b.cells);
+    if (b.mesh) hostBytes += double(b.mesh->hostBytes());
+    const double gpu = GpuFootprint::bytes(b.cells, b.vertices);
     gpuBytes += gpu;
     largestGpu = std::max(largestGpu, gpu);
   }
@@ -65,8 +65,8 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
       const Brick& b = partition.bricks[i];
       // Built with appends: `"#" + string` trips GCC 12's -Wrestrict false positive.
       std::string line = "#";
-      line += std::to_string(i) + ": " + withCommas(b.mesh->cellCount()) + " cells, " +
-              withCommas(b.mesh->vertexCount()) + " vertices, " + box(b);
+      line += std::to_string(i) + ": " + withCommas(b.cells) + " cells, " +
+              withCommas(b.vertices) + " vertices, " + box(b);
       row(i == 0 ? "brick cells" : "", line);
     }
   } else {
@@ -79,6 +79,14 @@ std::string describePartition(const BrickPartition& partition, const Budget& bud
   row("host bytes per tet", num(hostBytes / cells, "%.1f") + " in bricks (TetMesh::hostBytes: what each holds now)");
   row("GPU bytes per tet", num(gpuBytes / cells, "%.1f") + " (largest brick " + mib(largestGpu) +
                                " resident, all bricks " + mib(gpuBytes) + ")");
+  // What stays resident and what streams under this budget (bricks/BrickResidency.h).
+  const Residency r = planResidency(partition, budget);
+  if (r.streamed == 0)
+    row("resident", "every brick (" + mib(r.residentBytes) + " on the GPU)");
+  else
+    row("resident", withCommas(partition.bricks.size() - r.streamed) + " bricks, " + mib(r.residentBytes) +
+                        "; streamed every frame: " + withCommas(r.streamed) + " bricks through a slot of " +
+                        mib(r.slotBytes));
   row("partition time", num(s.seconds, "%.3f") + " s");
 
   std::size_t width = 0;

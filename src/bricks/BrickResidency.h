@@ -23,6 +23,6 @@ struct Residency {
 Residency planResidency(const BrickPartition& partition, const Budget& budget);
 
 // A brick's bytes on the GPU by GpuFootprint.
-inline double gpuBytes(const Brick& b) { return GpuFootprint::bytes(b.mesh->cellCount(), b.mesh->vertexCount()); }
+inline double gpuBytes(const Brick& b) { return GpuFootprint::bytes(b.cells, b.vertices); }
 
 }  // namespace ptvr::bricks

@@ -19,6 +19,13 @@ inline std::string withCommas(std::size_t n) {
   return s;
 }
 
+// 5767168 -> "5.5 MiB": sizes in messages and reports.
+inline std::string mib(double bytes) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1024.0 * 1024.0));
+  return buf;
+}
+
 // Appends `item` to the list `s`, separated by `sep` (written without `"lit" + string`,
 // which trips GCC 12's -Wrestrict false positive).
 inline void appendItem(std::string& s, const std::string& item, const char* sep = ", ") {

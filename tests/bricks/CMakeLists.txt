@@ -8,6 +8,10 @@ ptvr_add_test(bricks_partition_test LABELS cpu
 ptvr_add_test(bricks_reference_test LABELS cpu
   SOURCES BrickedReferenceTest.cpp
   LIBS ptvr_bricks ptvr_reference ptvr_io ptvr_image ptvr_sort)
+# The brick cache on disk and the reader thread that streams from it.
+ptvr_add_test(bricks_cache_test LABELS cpu
+  SOURCES BrickCacheTest.cpp
+  LIBS ptvr_bricks ptvr_sort PkgConfig::XXHASH)
 ptvr_add_test(bricks_screen_test LABELS cpu
   SOURCES BrickScreenTest.cpp
   LIBS ptvr_bricks ptvr_sort)
