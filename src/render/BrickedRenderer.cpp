@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "bricks/BrickPrefetch.h"
 #include "bricks/BrickScreen.h"
 #include "core/Clock.h"
 #include "core/Error.h"
@@ -60,17 +61,26 @@ void BrickedRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
   if (partition_ && source == source_) return;
   const auto t0 = Clock::now();
   // The renderers of the old bricks go first: their meshes go with the old partition.
-  resident_.clear();
-  residentGpuBytes_.clear();
+  activate(nullptr);
   partition_.reset();
   // The caller owns the mesh for the frame: a one-brick partition holds it without owning.
   std::shared_ptr<const TetMesh> shared(&mesh, [](const TetMesh*) {});
-  partition_ = std::make_unique<bricks::BrickPartition>(bricks::partitionMesh(shared, budget_, partitionOptions_));
-  residency_ = bricks::planResidency(*partition_, budget_);
-  resident_.resize(partition_->bricks.size());
-  residentGpuBytes_.assign(partition_->bricks.size(), 0);
+  partition_ = std::make_shared<const bricks::BrickPartition>(bricks::partitionMesh(shared, budget_, partitionOptions_));
   source_ = std::move(source);
   stats.addPhase("bricks", secondsSince(t0));
+}
+
+void BrickedRenderer::activate(std::shared_ptr<const bricks::BrickPartition> p) {
+  if (p == active_) return;
+  resident_.clear();
+  residentMeshes_.clear();
+  residentGpuBytes_.clear();
+  active_ = std::move(p);
+  if (!active_) return;
+  residency_ = bricks::planResidency(*active_, budget_);
+  resident_.resize(active_->bricks.size());
+  residentMeshes_.resize(active_->bricks.size());
+  residentGpuBytes_.assign(active_->bricks.size(), 0);
 }
 
 Renderer& BrickedRenderer::rendererFor(std::size_t brick) {
@@ -82,11 +92,41 @@ Renderer& BrickedRenderer::rendererFor(std::size_t brick) {
   return *resident_[brick];
 }
 
+// What one frame did, for its stats.
+struct BrickedRenderer::Tally {
+  std::size_t drawn = 0, hidden = 0, streamed = 0;
+  double bytesStreamed = 0, bytesRead = 0, composite = 0, readSeconds = 0;
+  double residentHost = 0, streamedHost = 0;  // bricks on disk: resident ones read, largest streamed one
+  std::size_t toRead = 0;                     // streamed bricks read this frame
+};
+
+std::shared_ptr<const TetMesh> BrickedRenderer::brickMesh(std::size_t b, bricks::BrickPrefetch* prefetch,
+                                                          std::size_t position, Tally& tally) {
+  const bricks::BrickPartition& p = *active_;
+  if (p.bricks[b].mesh) return p.bricks[b].mesh;  // held by the partition
+  if (!residency_.resident[b]) {                  // streamed from disk: read ahead for this frame
+    tally.bytesRead += double(p.store->bytes(b));
+    return prefetch->take(position);
+  }
+  if (!residentMeshes_[b]) {  // resident: read once, then kept
+    const auto t0 = Clock::now();
+    residentMeshes_[b] = p.mesh(b);
+    tally.readSeconds += secondsSince(t0);
+    tally.bytesRead += double(p.store->bytes(b));
+  }
+  return residentMeshes_[b];
+}
+
 ImageRGBA BrickedRenderer::render(const Scene& scene, FrameStats& stats) {
-  if (!scene.mesh) throw Error("BrickedRenderer::render: the scene has no mesh");
-  repartition(*scene.mesh, stats);
-  const bricks::BrickPartition& p = *partition_;
-  if (p.bricks.size() == 1 && p.bricks[0].mesh.get() == scene.mesh) {
+  if (scene.bricks) {
+    activate(scene.bricks);
+  } else {
+    if (!scene.mesh) throw Error("BrickedRenderer::render: the scene has no mesh and no bricks");
+    repartition(*scene.mesh, stats);
+    activate(partition_);
+  }
+  const bricks::BrickPartition& p = *active_;
+  if (scene.mesh && p.bricks.size() == 1 && p.bricks[0].mesh.get() == scene.mesh) {
     // Not cut: the wrapped renderer on the mesh itself, and nothing else.
     ImageRGBA image = rendererFor(0).render(scene, stats);
     stats.setCounter(counter::kBricks, 1);
@@ -95,21 +135,34 @@ ImageRGBA BrickedRenderer::render(const Scene& scene, FrameStats& stats) {
 
   ImageRGBA image(scene.width, scene.height);
   StatsMerge merge(stats);
-  std::size_t drawn = 0, hidden = 0, streamed = 0;
-  double bytesStreamed = 0, composite = 0, hostBytes = 0;
+  Tally tally;
   std::vector<std::size_t> order = p.backToFront(scene.camera);
   std::reverse(order.begin(), order.end());  // front to back: a hidden brick is never drawn
+  std::vector<PixelRect> rects(p.bricks.size());
+  for (std::size_t b : order) rects[b] = bricks::screenRect(p.bricks[b], scene.camera, scene.width, scene.height);
+  // Bricks on disk that stream are read ahead, in drawing order, by a reader thread.
+  std::vector<std::size_t> toRead, readPosition(p.bricks.size(), 0);
+  if (p.store)
+    for (std::size_t b : order)
+      if (!residency_.resident[b] && !rects[b].empty()) {
+        readPosition[b] = toRead.size();
+        toRead.push_back(b);
+      }
+  tally.toRead = toRead.size();
+  std::unique_ptr<bricks::BrickPrefetch> prefetch;
+  if (!toRead.empty()) prefetch = std::make_unique<bricks::BrickPrefetch>(p, toRead);
+
   for (std::size_t b : order) {
-    const bricks::Brick& brick = p.bricks[b];
-    hostBytes += double(brick.mesh->hostBytes());
-    const PixelRect rect = bricks::screenRect(brick, scene.camera, scene.width, scene.height);
+    const PixelRect rect = rects[b];
     if (rect.empty()) continue;
     if (allOpaque(image, rect, kHiddenAlpha)) {
-      ++hidden;
+      ++tally.hidden;
       continue;
     }
+    const std::shared_ptr<const TetMesh> mesh = brickMesh(b, prefetch.get(), readPosition[b], tally);
     Scene part = scene;
-    part.mesh = brick.mesh.get();
+    part.mesh = mesh.get();
+    part.bricks.reset();
     part.front = &image;
     part.region = rect;
     FrameStats brickStats;
@@ -120,30 +173,49 @@ ImageRGBA BrickedRenderer::render(const Scene& scene, FrameStats& stats) {
       residentGpuBytes_[b] = gpu;
     } else {
       streamingGpuBytes_ = std::max(streamingGpuBytes_, gpu);
-      ++streamed;
-      bytesStreamed += bricks::gpuBytes(brick);
+      ++tally.streamed;
+      tally.bytesStreamed += bricks::gpuBytes(p.bricks[b]);
+      tally.streamedHost = std::max(tally.streamedHost, double(mesh->hostBytes()));
     }
     const auto t0 = Clock::now();
     compositeBehind(image, brickImage, rect);
-    composite += secondsSince(t0);
-    ++drawn;
+    tally.composite += secondsSince(t0);
+    ++tally.drawn;
   }
-  stats.addPhase("composite", composite);
+  if (prefetch) tally.readSeconds += prefetch->waitSeconds();
+  report(tally, stats);
+  return image;
+}
+
+void BrickedRenderer::report(const Tally& tally, FrameStats& stats) const {
+  const bricks::BrickPartition& p = *active_;
+  // Host bytes of the bricks: all of them when the partition holds them; else the resident
+  // ones read so far and the streamed ones in flight at once (drawn and read ahead).
+  double hostBytes = 0;
+  if (p.store) {
+    for (const auto& m : residentMeshes_)
+      if (m) hostBytes += double(m->hostBytes());
+    hostBytes += double(std::min<std::size_t>(tally.toRead, 2)) * tally.streamedHost;
+    stats.addPhase("read wait", tally.readSeconds);
+    stats.setCounter(counter::kBytesRead, tally.bytesRead);
+  } else {
+    for (const bricks::Brick& brick : p.bricks) hostBytes += double(brick.mesh->hostBytes());
+  }
+  stats.addPhase("composite", tally.composite);
   double gpuBytes = streamingGpuBytes_;
   for (double g : residentGpuBytes_) gpuBytes += g;
   stats.setCounter(counter::kGpuBytes, gpuBytes);
   stats.setCounter(counter::kBricks, double(p.bricks.size()));
-  stats.setCounter(counter::kBricksDrawn, double(drawn));
-  stats.setCounter(counter::kBricksHidden, double(hidden));
-  stats.setCounter(counter::kBricksStreamed, double(streamed));
-  stats.setCounter(counter::kBytesStreamed, bytesStreamed);
+  stats.setCounter(counter::kBricksDrawn, double(tally.drawn));
+  stats.setCounter(counter::kBricksHidden, double(tally.hidden));
+  stats.setCounter(counter::kBricksStreamed, double(tally.streamed));
+  stats.setCounter(counter::kBytesStreamed, tally.bytesStreamed);
   stats.setCounter(counter::kBytesResident, residency_.residentBytes);
   stats.setCounter(counter::kCellsAddedByClipping, double(p.stats.cellsAdded()));
   stats.setCounter(counter::kBrickHostBytes, hostBytes);
   stats.notes.push_back("bricks: " + std::to_string(p.bricks.size()) + " (budget " + budget_.description + "), " +
                         std::to_string(p.bricks.size() - residency_.streamed) + " resident, " +
                         std::to_string(residency_.streamed) + " streamed");
-  return image;
 }
 
 }  // namespace ptvr

@@ -16,6 +16,10 @@
 // - A brick is drawn only into the pixels its box covers (bricks/BrickScreen.h), and left
 //   out ("bricks hidden") when every one of them is already at least kHiddenAlpha opaque:
 //   what it could add is then under 1 − kHiddenAlpha per channel.
+// - Bricks on disk (Scene::bricks, a brick cache: bricks/BrickCache.h) are drawn as they
+//   are; a resident one is read once and kept, the streamed ones are read every frame by
+//   a reader thread one brick ahead of the drawing (bricks/BrickPrefetch.h; phase "read
+//   wait": the time the drawing waited for it; "bytes read").
 // - Stats: the phases are summed over the bricks, plus "bricks" and "composite"; the
 //   counters are summed too, except "threads", "iso surfaces" and "tf tables pending"
 //   (the largest), "sort skipped" (the smallest: 1 only when every brick reused its
@@ -28,6 +32,7 @@
 
 #include "bricks/BrickBudget.h"
 #include "bricks/BrickPartition.h"
+#include "bricks/BrickPrefetch.h"
 #include "bricks/BrickResidency.h"
 #include "render/Renderer.h"
 
@@ -45,7 +50,7 @@ public:
   ImageRGBA render(const Scene& scene, FrameStats& stats) override;
 
   // The partition the last frame drew (null before the first).
-  const bricks::BrickPartition* partition() const { return partition_.get(); }
+  const bricks::BrickPartition* partition() const { return active_.get(); }
 
 private:
   // What the partition was made from: the mesh's identity and counts and every array's
@@ -57,16 +62,26 @@ private:
     bool operator==(const Source&) const = default;
   };
   void repartition(const TetMesh& mesh, FrameStats& stats);
+  // Makes `p` the partition drawn: a new one drops the old bricks' renderers and meshes.
+  void activate(std::shared_ptr<const bricks::BrickPartition> p);
   Renderer& rendererFor(std::size_t brick);
+  struct Tally;
+  // Brick b's mesh for this frame: the partition's, the resident one kept since it was
+  // read, or the streamed one the prefetch read (at `position` of its order).
+  std::shared_ptr<const TetMesh> brickMesh(std::size_t b, bricks::BrickPrefetch* prefetch, std::size_t position,
+                                           Tally& tally);
+  void report(const Tally& tally, FrameStats& stats) const;
 
   std::string name_;
   Make make_;
   bricks::Budget budget_;
   bricks::PartitionOptions partitionOptions_;
   Source source_;
-  std::unique_ptr<bricks::BrickPartition> partition_;
+  std::shared_ptr<const bricks::BrickPartition> partition_;  // made here from Scene::mesh
+  std::shared_ptr<const bricks::BrickPartition> active_;     // the one drawn (partition_ or Scene::bricks)
   bricks::Residency residency_;
   std::vector<std::unique_ptr<Renderer>> resident_;  // per brick; null for streamed ones
+  std::vector<std::shared_ptr<const TetMesh>> residentMeshes_;  // per resident brick, once read
   std::vector<double> residentGpuBytes_;              // each resident renderer's last "gpu bytes"
   std::unique_ptr<Renderer> streaming_;
   double streamingGpuBytes_ = 0;

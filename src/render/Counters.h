@@ -44,7 +44,8 @@ inline constexpr const char* kTransparentSteps = "transparent steps";
 // Bricks (render/BrickedRenderer.h): the frame's bricks, those drawn, those left out
 // because every pixel they cover was already opaque, those streamed this frame and their
 // bytes, the resident bricks' bytes, the cells clipping added and what the bricks hold
-// on the host. The renderers' own counters are summed over the bricks (see there).
+// on the host (for bricks on disk: the resident ones read so far and the streamed ones in
+// flight at once), and what this frame read from a brick cache. The renderers' own counters are summed over the bricks (see there).
 inline constexpr const char* kBricks = "bricks";
 inline constexpr const char* kBricksDrawn = "bricks drawn";
 inline constexpr const char* kBricksHidden = "bricks hidden";
@@ -53,5 +54,6 @@ inline constexpr const char* kBytesStreamed = "bytes streamed";
 inline constexpr const char* kBytesResident = "bytes resident";
 inline constexpr const char* kCellsAddedByClipping = "cells added by clipping";
 inline constexpr const char* kBrickHostBytes = "brick host bytes";
+inline constexpr const char* kBytesRead = "bytes read from cache";
 
 }  // namespace ptvr::counter

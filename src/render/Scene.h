@@ -2,6 +2,7 @@
 // What one frame shows: a mesh, the scalar array to map, a camera, a transfer function,
 // and the image size. Passed explicitly to every renderer; there is no global state.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -13,8 +14,15 @@
 
 namespace ptvr {
 
+namespace bricks {
+class BrickPartition;
+}
+
 struct Scene {
   const TetMesh* mesh = nullptr;
+  // The mesh as bricks already made (a brick cache on disk, bricks/BrickCache.h): the
+  // bricked renderer (render/BrickedRenderer.h) draws these, and `mesh` may be null.
+  std::shared_ptr<const bricks::BrickPartition> bricks;
   std::size_t array = 0;  // index into mesh->arrays
   Camera camera;
   TransferFunction tf;

@@ -1,16 +1,29 @@
 #include "scene/FrameRenderer.h"
 
 #include "core/Clock.h"
+#include "core/Error.h"
 
 namespace ptvr::scene {
 
-Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& given, bool progress) {
-  const auto t0 = Clock::now();
+Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& view, bool progress) {
+  return render(makeScene(mesh, view), view, progress);
+}
+
+Frame FrameRenderer::render(const bricks::BrickCache::Opened& cache, const ViewOptions& given, bool progress) {
+  if (!cache.cache) throw Error("FrameRenderer: the brick cache is not open (" + cache.whyNot + ")");
   ViewOptions view = given;
+  if (!view.rendererOptions.bricks.given()) view.rendererOptions.bricks = cache.cache->budget();
+  Scene scene = makeScene(cache.cache->summary(), view);
+  scene.bricks = cache.partition;
+  return render(std::move(scene), std::move(view), progress);
+}
+
+Frame FrameRenderer::render(Scene scene, ViewOptions view, bool progress) {
+  const auto t0 = Clock::now();
   resolveRenderer(view);
   Frame frame;
   frame.renderer = view.renderer;
-  frame.scene = makeScene(mesh, view);
+  frame.scene = std::move(scene);
   frame.rendererOptions = makeRendererOptions(view);
   frame.rendererOptions.progress = progress;
   if (!renderer_ || name_ != view.renderer || !(options_ == frame.rendererOptions)) {

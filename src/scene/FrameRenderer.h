@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "bricks/BrickCache.h"
 #include "core/Image.h"
 #include "core/TetMesh.h"
 #include "render/FrameStats.h"
@@ -32,10 +33,15 @@ public:
   // `progress`: a progress bar on stderr for long renders (RendererOptions::progress).
   // Throws Error naming the option at fault, or the renderer's Error.
   Frame render(const TetMesh& mesh, const ViewOptions& view, bool progress = false);
+  // The same for bricks on disk (bricks/BrickCache.h), without the mesh: the scene from
+  // the cache's summary, drawn from its bricks, with the cache's budget when the view
+  // gives none.
+  Frame render(const bricks::BrickCache::Opened& cache, const ViewOptions& view, bool progress = false);
   // The renderer the last frame drew with (null before the first).
   const Renderer* renderer() const { return renderer_.get(); }
 
 private:
+  Frame render(Scene scene, ViewOptions view, bool progress);
   std::string name_;
   RendererOptions options_;
   std::unique_ptr<Renderer> renderer_;

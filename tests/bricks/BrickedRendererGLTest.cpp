@@ -3,7 +3,7 @@
 // same renderer's unbricked image within float noise (RMSE ≤ 1e-5, issue #18) for the
 // exact reference, raycast (with and without early termination) and hapt's exact mode;
 // perspective, parallel and from inside the mesh; resident or streamed; after a new time
-// step. Counters say what it did.
+// step; from a brick cache on disk, bit for bit as from memory. Counters say what it did.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 
 #include "BrickChecks.h"
 #include "BrickedImages.h"
+#include "bricks/BrickCache.h"
 #include "core/Camera.h"
 #include "io/MeshReader.h"
 #include "render/BrickedRenderer.h"
@@ -20,6 +21,7 @@
 #include "render/Renderer.h"
 #include "renderers/Builtin.h"
 #include "sort/Sorter.h"
+#include "../common/Scratch.h"
 #include "../common/TestScene.h"
 
 namespace ptvr {
@@ -200,6 +202,41 @@ TEST(BrickedRendererGL, CuttingAddsNoViolationInsideABrick) {
     radix += countSorterViolations("radix", *b.mesh, sortViewFrom(scene.camera))->faces;
   }
   std::printf("radix violations: %zu whole, %zu over the bricks\n", radixWhole, radix);
+}
+
+// Bricks on disk (Scene::bricks from a brick cache, no mesh in the scene) are drawn as the
+// same bricks held in memory are, bit for bit, resident or streamed through the reader
+// thread, frame after frame.
+TEST(BrickedRendererGL, BricksFromTheCacheDrawWhatBricksInMemoryDraw) {
+  const auto mesh = postMesh();
+  Scene scene = test::turnedScene(*mesh, kSize, 30, 25);
+  scene.tf = test::peakedTf(*mesh);
+  const double whole = bricks::GpuFootprint::bytes(mesh->cellCount(), mesh->vertexCount());
+  const bricks::BudgetOptions budget{std::nullopt, std::to_string(std::size_t(whole / 2))};
+  const std::string dir = (test::scratchDirFor("bricks") / "post.bricks").string();
+  bricks::CacheKey key;
+  key.source = {"/data/post.vtk", 1, 2};
+  key.budget = budget;
+  bricks::writeBrickCache(bricks::partitionMesh(mesh, bricks::makeBudget(budget)), summarize(*mesh), key, dir);
+  const bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, "");
+  ASSERT_TRUE(opened.cache) << opened.whyNot;
+  Scene fromDisk = scene;
+  fromDisk.mesh = nullptr;
+  fromDisk.bricks = opened.partition;
+  for (const Mode& mode : modes()) {
+    if (mode.label == "raycast_no_termination") continue;
+    FrameStats memoryStats;
+    const ImageRGBA inMemory = make(mode, budget)->render(scene, memoryStats);
+    auto bricked = make(mode, budget);
+    for (int frame = 0; frame < 2; ++frame) {
+      FrameStats stats;
+      const ImageRGBA image = bricked->render(fromDisk, stats);
+      EXPECT_EQ(stats.counter(counter::kBricks), memoryStats.counter(counter::kBricks)) << mode.label;
+      EXPECT_GE(stats.counter(counter::kBricksStreamed), 1) << mode.label;
+      EXPECT_GT(stats.counter(counter::kBytesRead), 0) << mode.label << ": streamed bricks are read every frame";
+      EXPECT_EQ(image.pixels, inMemory.pixels) << mode.label << " frame " << frame << ": not bit for bit";
+    }
+  }
 }
 
 }  // namespace
