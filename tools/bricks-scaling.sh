@@ -4,12 +4,21 @@
 # whole and once in bricks of --brick-cells (default 2,000,000), each in its own process
 # under /usr/bin/time -v for the peak host memory. Prints one row per run: tets, bricks,
 # median warm frame, first frame, ns per tet, peak RSS, GPU bytes the renderer reported.
-#   tools/bricks-scaling.sh [-b BUILD] [-c BRICK_CELLS] [-m MODES] [N ...]   (default N: 55 94 119 161)
+# With -g SIZE, a third layout: the mesh drawn from its brick cache (docs/brick-cache.md)
+# under --gpu-memory SIZE, which streams what does not fit: `ptvr convert --bricks` once
+# (its time and peak memory on a row of its own), then `ptvr render --brick-cache` three
+# times, each a process of its own (every frame is a first frame: the streamed bricks are
+# read and prepared anew every frame anyway); the median frame, the first (slowest) one,
+# and the largest peak.
+#   tools/bricks-scaling.sh [-b BUILD] [-c BRICK_CELLS] [-m MODES] [-g SIZE] [-w] [N ...]
+#   (default N: 55 94 119 161; -w: the cache layout alone, no whole/bricks bench runs)
 # Grids are written once to ${PTVR_SCALING_DIR:-/tmp/ptvr-scaling}/kuhnN.vtu.
 set -euo pipefail
-build=build/release cells=2000000 modes=default
-while getopts "b:c:m:" o; do
-  case $o in b) build=$OPTARG ;; c) cells=$OPTARG ;; m) modes=$OPTARG ;; *) exit 2 ;; esac
+build=build/release cells=2000000 modes=default gpu="" layouts="whole bricks"
+while getopts "b:c:m:g:w" o; do
+  case $o in
+    b) build=$OPTARG ;; c) cells=$OPTARG ;; m) modes=$OPTARG ;; g) gpu=$OPTARG ;; w) layouts="" ;; *) exit 2 ;;
+  esac
 done
 shift $((OPTIND - 1))
 sizes=("$@")
@@ -22,7 +31,7 @@ printf "%-10s %-7s %7s %12s %12s %10s %10s %12s\n" tets layout bricks "frame ms"
 for n in "${sizes[@]}"; do
   mesh=$dir/kuhn$n.vtu
   [ -s "$mesh" ] || "$build/ptvr_make_grid" "$n" "$mesh" >/dev/null
-  for layout in whole bricks; do
+  for layout in $layouts; do
     extra=""
     [ "$layout" = bricks ] && extra=", \"brick_cells\": $cells"
     scene=$dir/scene-$n-$layout.json
@@ -43,4 +52,33 @@ for r in rows:
           f"{ms * 1e6 / tets:>10.1f} {sys.argv[3]:>10s} {gpu:>12.1f}  {r['mode']}")
 PY
   done
+  [ -n "$gpu" ] || continue
+  # The brick cache: converted once, then rendered from in three processes.
+  cache=$dir/kuhn$n.bricks out=$dir/out-$n-cache
+  mkdir -p "$out"
+  /usr/bin/time -v "$build/ptvr" convert "$mesh" --bricks "$cache" --gpu-memory "$gpu" > "$out/convert.log" 2>&1 ||
+    { echo "bricks-scaling: N=$n convert failed (see $out/convert.log)" >&2; continue; }
+  cpeak=$(awk -F: '/Maximum resident set size/ {print int($2 / 1024)}' "$out/convert.log")
+  cwall=$(awk '/Elapsed \(wall clock\)/ {print $NF}' "$out/convert.log")
+  printf "%-10s %-7s %7s %12s %12s %10s %10s %12s  %s\n" "$((6 * n * n * n))" convert - - - - "$cpeak" - \
+    "ptvr convert --bricks --gpu-memory $gpu: $cwall wall"
+  for run in 1 2 3; do
+    /usr/bin/time -v "$build/ptvr" render "$mesh" --brick-cache "$cache" --array field --azimuth 30 --elevation 25 \
+      --size 512,512 --stats -o "$out/frame.exr" > "$out/render-$run.log" 2>&1 ||
+      { echo "bricks-scaling: N=$n render from the cache failed (see $out/render-$run.log)" >&2; continue 2; }
+  done
+  python3 - "$out" "$n" <<'PY'
+import re, statistics, sys
+out, n = sys.argv[1], int(sys.argv[2])
+frames, peaks, bricks = [], [], "?"
+for run in (1, 2, 3):
+    text = open(f"{out}/render-{run}.log").read()
+    frames.append(float(re.search(r"\n  frame +([0-9.]+) ms", text).group(1)))
+    peaks.append(int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", text).group(1)) // 1024)
+    bricks = re.search(r"\n  bricks: (\d+)", text).group(1)
+tets = 6 * n ** 3
+ms = statistics.median(frames)
+print(f"{tets:<10d} {'cache':<7s} {int(bricks):>7d} {ms:>12.1f} {max(frames):>12.1f} {ms * 1e6 / tets:>10.1f} "
+      f"{max(peaks):>10d} {'-':>12s}  render --brick-cache (3 processes)")
+PY
 done

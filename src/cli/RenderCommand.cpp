@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <unistd.h>
 
@@ -12,9 +13,11 @@
 #include "cli/Options.h"
 #include "core/Clock.h"
 #include "core/Error.h"
+#include "io/NumberFormat.h"
 #include "image/ImageIO.h"
 #include "render/BrickedRenderer.h"
 #include "render/Counters.h"
+#include "scene/BrickCacheBuild.h"
 #include "scene/FrameRenderer.h"
 #include "scene/ViewArgs.h"
 #include "sort/Sorter.h"
@@ -33,15 +36,16 @@ void printViolations(const Scene& scene, const std::string& renderer, const Rend
   if (!entry.usesSorter()) return;
   const std::string name = ro.sorter.empty() ? entry.defaultSorter : ro.sorter;
   const auto* bricked = dynamic_cast<const BrickedRenderer*>(drew);
-  std::vector<const TetMesh*> meshes{scene.mesh};
-  if (bricked && bricked->partition() && bricked->partition()->bricks.size() > 1) {
-    meshes.clear();
-    for (const bricks::Brick& b : bricked->partition()->bricks) meshes.push_back(b.mesh.get());
-  }
+  const bricks::BrickPartition* partition = bricked ? bricked->partition() : nullptr;
+  const bool inBricks = partition && (partition->bricks.size() > 1 || !scene.mesh);
   std::size_t faces = 0;
   bool exact = true;
-  for (const TetMesh* mesh : meshes) {
-    const auto v = countSorterViolations(name, *mesh, sortViewFrom(scene.camera));
+  const std::size_t count = inBricks ? partition->bricks.size() : 1;
+  for (std::size_t b = 0; b < count; ++b) {
+    // A brick on disk is read for it, one at a time.
+    const std::shared_ptr<const TetMesh> held = inBricks ? partition->mesh(b) : nullptr;
+    const TetMesh& mesh = inBricks ? *held : *scene.mesh;
+    const auto v = countSorterViolations(name, mesh, sortViewFrom(scene.camera));
     if (!v) {
       std::cerr << "  visibility violations (" << name
                 << "): not counted (a GL sorter; it sorts the same centroid keys as radix)\n";
@@ -51,17 +55,24 @@ void printViolations(const Scene& scene, const std::string& renderer, const Rend
     exact = exact && v->exact;
   }
   std::cerr << "  visibility violations (" << name << "): " << faces << " interior faces"
-            << (meshes.size() > 1 ? " (in " + std::to_string(meshes.size()) + " bricks' orders)" : "")
+            << (inBricks ? " (in " + std::to_string(count) + " bricks' orders)" : "")
             << (exact ? " (the order is exact for this mesh and view)" : "") << "\n";
 }
 
-void printStats(const Scene& scene, const std::string& renderer, const FrameStats& stats,
+// What --stats says of the mesh: the one loaded, or the brick cache's summary.
+struct MeshLines {
+  std::size_t cells = 0;
+  std::string array;
+  double hostBytes = 0;  // the mesh's (0 when it is not held)
+  std::vector<std::string> readerNotes;
+};
+
+void printStats(const Scene& scene, const MeshLines& mesh, const std::string& renderer, const FrameStats& stats,
                 double loadSeconds, double frameSeconds, double writeSeconds) {
   std::ostream& os = std::cerr;
-  os << "frame: renderer " << renderer << ", " << scene.width << "x" << scene.height << ", "
-     << scene.mesh->cellCount() << " cells, array '" << scene.mesh->arrays[scene.array].name
-     << "', tf '" << scene.tf.name << "' [" << scene.tf.lo() << ", " << scene.tf.hi()
-     << "], unit distance " << scene.tf.unitDistance() << "\n";
+  os << "frame: renderer " << renderer << ", " << scene.width << "x" << scene.height << ", " << mesh.cells
+     << " cells, array '" << mesh.array << "', tf '" << scene.tf.name << "' [" << scene.tf.lo() << ", "
+     << scene.tf.hi() << "], unit distance " << scene.tf.unitDistance() << "\n";
   os << std::fixed << std::setprecision(2);
   os << "  load   " << std::setw(10) << loadSeconds * 1e3 << " ms\n";
   for (const auto& [name, s] : stats.phases)
@@ -81,9 +92,9 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
   os.unsetf(std::ios::floatfield);
   // Per tetrahedron of the mesh: what the host holds (derived data included) and what the
   // renderer holds on the GPU (its "gpu bytes": mesh, order, tables and framebuffer).
-  const double cells = double(std::max<std::size_t>(1, scene.mesh->cellCount()));
-  // With bricks the host holds the mesh and its bricks.
-  const double hostBytes = double(scene.mesh->hostBytes()) + std::max(0.0, stats.counter(counter::kBrickHostBytes, 0));
+  const double cells = double(std::max<std::size_t>(1, mesh.cells));
+  // With bricks the host holds the mesh (unless they are on disk) and its bricks.
+  const double hostBytes = mesh.hostBytes + std::max(0.0, stats.counter(counter::kBrickHostBytes, 0));
   os << "  bytes per tet: host " << std::setprecision(1) << std::fixed << hostBytes / cells;
   if (const double gpu = stats.counter(counter::kGpuBytes); gpu >= 0) os << ", gpu " << gpu / cells;
   os << "\n";
@@ -91,8 +102,28 @@ void printStats(const Scene& scene, const std::string& renderer, const FrameStat
   for (const auto& n : stats.notes) os << "  note: " << n << "\n";
   // What the reader did, e.g. "point arrays loaded: 1 of 7 (...)" (render reads only the
   // mapped array; `ptvr info` reads them all).
-  for (const auto& n : scene.mesh->readerNotes) os << "  reader: " << n << "\n";
+  for (const auto& n : mesh.readerNotes) os << "  reader: " << n << "\n";
   os << "camera: " << scene::cameraArgs(scene.camera) << "\n";
+}
+
+// `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale or
+// corrupt (which needs a budget). Says on stderr what it found and did.
+bricks::BrickCache::Opened openBrickCache(const scene::ViewOptions& view, const std::string& dir, bool progress) {
+  const bricks::BudgetOptions& budget = view.rendererOptions.bricks;
+  const bricks::CacheKey key = scene::brickCacheKey(view.mesh, budget);
+  bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, view.mesh.array);
+  if (opened.cache) return opened;
+  if (!budget.given())
+    throw Error("--brick-cache " + dir + ": " + opened.whyNot +
+                "; give --brick-cells N or --gpu-memory SIZE to write it");
+  std::cerr << "ptvr render: brick cache " << dir << ": " << opened.whyNot << "; writing it\n";
+  const scene::BrickCacheBuild built = scene::buildBrickCache(view.mesh, scene::ArraysNeeded::Mapped, budget, dir, progress);
+  std::cerr << "ptvr render: brick cache " << dir << ": wrote " << built.bricks << " bricks, "
+            << io::mib(built.bytes) << " (read " << built.readSeconds << " s, cut " << built.cutSeconds
+            << " s, write " << built.writeSeconds << " s)\n";
+  opened = bricks::BrickCache::open(dir, key, view.mesh.array);
+  if (!opened.cache) throw Error("--brick-cache " + dir + ": the cache just written does not open: " + opened.whyNot);
+  return opened;
 }
 
 }  // namespace
@@ -103,30 +134,53 @@ Run addRenderCommand(CLI::App& app) {
   auto view = std::make_shared<scene::ViewOptions>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
+  auto cacheDir = std::make_shared<std::string>();
   addViewOptions(*cmd, *view);
   cmd->add_option("-o,--output", *out, "Output image, .png or .exr (written atomically)")->required();
   cmd->add_flag("--progress", *progress, "Show a progress bar (default: when stderr is a terminal)");
-  return [cmd, view, out, progress]() -> int {
+  cmd->add_option("--brick-cache", *cacheDir,
+                  "Draw the mesh's bricks from the brick cache DIR, without reading the mesh (docs/brick-cache.md). "
+                  "A cache that is absent, stale (the mesh file, its reader options or the budget changed), "
+                  "truncated or corrupt is written anew first, which needs --brick-cells or --gpu-memory; "
+                  "`ptvr convert --bricks DIR` writes one ahead")
+      ->group("Bricks");
+  return [cmd, view, out, progress, cacheDir]() -> int {
     if (!*cmd) return -1;
+    const bool showProgress = *progress || isatty(STDERR_FILENO);
     const auto t0 = Clock::now();
-    const TetMesh mesh = scene::loadMesh(view->mesh, scene::ArraysNeeded::Mapped);
     const glm::dvec3 background = scene::parseBackground(view->background);
+    // The mesh, or the brick cache in its place.
+    std::optional<TetMesh> mesh;
+    bricks::BrickCache::Opened cache;
+    MeshLines lines;
+    if (cacheDir->empty()) {
+      mesh = scene::loadMesh(view->mesh, scene::ArraysNeeded::Mapped);
+    } else {
+      cache = openBrickCache(*view, *cacheDir, showProgress);
+    }
     const double loadSeconds = secondsSince(t0);
 
     // The frame path Python's ptvr.render takes too (scene/FrameRenderer.h).
     scene::FrameRenderer frameRenderer;
-    const scene::Frame frame = frameRenderer.render(mesh, *view, *progress || isatty(STDERR_FILENO));
+    const scene::Frame frame = mesh ? frameRenderer.render(*mesh, *view, showProgress)
+                                    : frameRenderer.render(cache, *view, showProgress);
     const Scene& scene = frame.scene;
-    const ImageRGBA& image = frame.image;
-    const FrameStats& stats = frame.stats;
-    const RendererOptions& ro = frame.rendererOptions;
+    if (mesh) {
+      lines = {mesh->cellCount(), mesh->arrays[scene.array].name, double(mesh->hostBytes()), mesh->readerNotes};
+    } else {
+      const MeshSummary& s = cache.cache->summary();
+      lines = {s.cells, s.arrays[scene.array], 0, {"brick cache " + *cacheDir + ": " +
+                                                   std::to_string(cache.partition->bricks.size()) + " bricks, " +
+                                                   io::mib(cache.cache->dataBytes()) + ", opened and checked in " +
+                                                   std::to_string(int(cache.seconds * 1e3)) + " ms"}};
+    }
 
     const auto t1 = Clock::now();
-    writeImage(image, *out, glm::vec3(background));
+    writeImage(frame.image, *out, glm::vec3(background));
     const double writeSeconds = secondsSince(t1);
     if (view->stats) {
-      printStats(scene, frame.renderer, stats, loadSeconds, frame.seconds, writeSeconds);
-      printViolations(scene, frame.renderer, ro, frameRenderer.renderer());
+      printStats(scene, lines, frame.renderer, frame.stats, loadSeconds, frame.seconds, writeSeconds);
+      printViolations(scene, frame.renderer, frame.rendererOptions, frameRenderer.renderer());
     }
     std::cerr << "ptvr render: wrote " << *out << " (" << scene.width << "x" << scene.height
               << ", " << frame.renderer << ")\n";

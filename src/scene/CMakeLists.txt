@@ -8,4 +8,4 @@ target_link_libraries(ptvr_scene PUBLIC ptvr_io ptvr_render ptvr_sort ptvr_core 
 target_sources(ptvr_scene PRIVATE IsoOptionText.cpp)
 # The shared options as one table (the CLI's options and Python's keywords are made from
 # it) and the one frame path `ptvr render` and Python's ptvr.render share.
-target_sources(ptvr_scene PRIVATE OptionTable.cpp FrameRenderer.cpp)
+target_sources(ptvr_scene PRIVATE OptionTable.cpp FrameRenderer.cpp BrickCacheBuild.cpp)

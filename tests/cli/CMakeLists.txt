@@ -46,9 +46,9 @@ set(V "vertices: +")
 set(T "\ntetrahedra: +")
 ptvr_cli_info(bundled_post "${V}2,288${T}8,750" "${PROJECT_SOURCE_DIR}/meshes/post.vtk")
 # Bricks (issue #18): the partition's report, and the budget options' errors.
-ptvr_cli_info(bricks_post "\nbricks: +[0-9]+  \\(budget: 4000 cells \\(--brick-cells\\)\\)\ncells added by clipping: +[0-9,]+ .*\nbrick cells: +#0: [0-9,]+ cells.*\nhost bytes per tet: .*\nGPU bytes per tet: .*\npartition time: "
+ptvr_cli_info(bricks_post "\nbricks: +[0-9]+  \\(budget: 4000 cells \\(--brick-cells\\)\\)\ncells added by clipping: +[0-9,]+ .*\nbrick cells: +#0: [0-9,]+ cells.*\nhost bytes per tet: .*\nGPU bytes per tet: .*\nresident: +every brick .*\npartition time: "
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --brick-cells 4000)
-ptvr_cli_info(bricks_post_gpu_memory "\nbricks: +[0-9]+  \\(budget: 65536 GPU bytes resident \\(--gpu-memory 64K; bricks of at most half that\\)\\)"
+ptvr_cli_info(bricks_post_gpu_memory "\nbricks: +[0-9]+  \\(budget: 65536 GPU bytes resident \\(--gpu-memory 64K; bricks of at most half that\\)\\).*\nresident: +[0-9]+ bricks, [0-9.]+ MiB; streamed every frame: [0-9]+ bricks through a slot of "
   "${PROJECT_SOURCE_DIR}/meshes/post.vtk" --gpu-memory 64K)
 ptvr_cli_error(gpu_memory_unit "--gpu-memory: '64Q' has an unknown unit 'Q'" info meshes/post.vtk --gpu-memory 64Q)
 ptvr_cli_error(brick_cells_zero "--brick-cells: '0' must be a whole number of cells, 1 or more"
@@ -157,6 +157,11 @@ ptvr_cli_info(hostile_quirk_warnings
 ptvr_cli_info(hostile_sanitize_counts
   "tetrahedra: +1\n.*sanitize: merged 1 coincident vertex.*sanitize: dropped 1 cell that repeats a vertex.*sanitize: removed 2 vertices"
   ${H}/quirks.off --sanitize)
+# The brick cache: written, drawn from bit for bit, found stale, corrupt or truncated and
+# written anew, never half-written by a full disk or a killed writer (brick_cache.sh).
+add_test(NAME cli.brick_cache COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/brick_cache.sh" ${PTVR_EXE}
+  "${PROJECT_SOURCE_DIR}/meshes/post.vtk" "${PTVR_TEST_OUTPUT}/brick_cache")
+set_tests_properties(cli.brick_cache PROPERTIES LABELS cpu TIMEOUT 120)
 # An interrupted render leaves no partial file and no temporary (SIGINT, then SIGTERM).
 add_test(NAME cli.render.interrupted_leaves_no_file COMMAND bash
   "${CMAKE_CURRENT_SOURCE_DIR}/interrupted_render.sh" ${PTVR_EXE}
