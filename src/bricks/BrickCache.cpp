@@ -96,6 +96,7 @@ std::string BrickCache::takeManifest(const std::string& text, const CacheKey& ke
     return "stale: format version " + std::to_string(version) + ", this ptvr writes version " +
            std::to_string(kCacheVersion);
   key_ = keyFrom(body.at("key"));
+  keyRead_ = true;
   CacheKey asked = key;
   if (!key.budget.given()) asked.budget = key_.budget;  // no budget given: the cache's
   CacheKey had = key_;
@@ -211,8 +212,10 @@ BrickCache::Opened BrickCache::open(const std::string& dirName, const CacheKey& 
                                     int threads) {
   const auto t0 = Clock::now();
   Opened out;
+  std::shared_ptr<BrickCache> cache;
   const auto done = [&](std::string whyNot) {
     out.whyNot = std::move(whyNot);
+    if (!out.whyNot.empty() && cache && cache->keyRead_) out.cutWith = cache->key_.budget;
     out.seconds = secondsSince(t0);
     return out;
   };
@@ -221,7 +224,7 @@ BrickCache::Opened BrickCache::open(const std::string& dirName, const CacheKey& 
   const std::string manifestPath = dirName + "/" + kManifest;
   std::string text;
   if (std::string why = readManifest(manifestPath, text); !why.empty()) return done(why);
-  auto cache = std::shared_ptr<BrickCache>(new BrickCache());
+  cache = std::shared_ptr<BrickCache>(new BrickCache());
   auto partition = std::make_shared<BrickPartition>();
   try {
     if (std::string why = cache->takeManifest(text, key, array, *partition); !why.empty()) return done(why);

@@ -18,6 +18,7 @@
 // checks the brick's checksum again as it reads it.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ public:
     // its store is `cache`.
     std::shared_ptr<const BrickPartition> partition;
     std::string whyNot;  // "absent", "stale: ...", "corrupt: ...", "truncated: ..."
+    // The budget the cache was cut with, when its manifest could be read (a stale or a
+    // truncated cache): what to cut it with again when no budget is given.
+    std::optional<BudgetOptions> cutWith;
     double seconds = 0;  // reading the manifest and checking the bricks
   };
   // Opens DIR when it is a complete cache of `key` holding the point array `array` (empty:
@@ -94,6 +98,7 @@ private:
   std::string checkData(int threads);
   std::string dir_, dataPath_;
   CacheKey key_;
+  bool keyRead_ = false;
   MeshSummary summary_;
   std::vector<Entry> entries_;
   glm::dvec3 origin_{0.0};

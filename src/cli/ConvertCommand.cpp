@@ -45,7 +45,7 @@ Run addConvertCommand(CLI::App& app) {
           scene::buildBrickCache(*mesh, scene::ArraysNeeded::All, *budget, *cacheDir, isatty(STDERR_FILENO) != 0);
       std::cerr << "ptvr convert: wrote the brick cache " << *cacheDir << ": " << b.bricks << " bricks of "
                 << b.cells << " tetrahedra (+" << b.cellsAdded << " by clipping), " << b.arrays << " point arrays, "
-                << io::mib(b.bytes) << "; read " << b.readSeconds << " s, cut " << b.cutSeconds
+                << io::mib(double(b.bytes)) << "; read " << b.readSeconds << " s, cut " << b.cutSeconds
                 << " s, write " << b.writeSeconds << " s\n";
     }
     return 0;

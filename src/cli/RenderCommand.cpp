@@ -109,19 +109,22 @@ void printStats(const Scene& scene, const MeshLines& mesh, const std::string& re
 // `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale or
 // corrupt (which needs a budget). Says on stderr what it found and did.
 bricks::BrickCache::Opened openBrickCache(const scene::ViewOptions& view, const std::string& dir, bool progress) {
-  const bricks::BudgetOptions& budget = view.rendererOptions.bricks;
-  const bricks::CacheKey key = scene::brickCacheKey(view.mesh, budget);
+  const bricks::BudgetOptions& given = view.rendererOptions.bricks;
+  const bricks::CacheKey key = scene::brickCacheKey(view.mesh, given);
   bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, view.mesh.array);
   if (opened.cache) return opened;
+  // Without a budget, a cache whose manifest could be read is cut again as it was.
+  const bricks::BudgetOptions budget = given.given() ? given : opened.cutWith.value_or(bricks::BudgetOptions{});
   if (!budget.given())
     throw Error("--brick-cache " + dir + ": " + opened.whyNot +
                 "; give --brick-cells N or --gpu-memory SIZE to write it");
-  std::cerr << "ptvr render: brick cache " << dir << ": " << opened.whyNot << "; writing it\n";
+  std::cerr << "ptvr render: brick cache " << dir << ": " << opened.whyNot << "; writing it"
+            << (given.given() ? "" : " with the budget it was cut with") << "\n";
   const scene::BrickCacheBuild built = scene::buildBrickCache(view.mesh, scene::ArraysNeeded::Mapped, budget, dir, progress);
   std::cerr << "ptvr render: brick cache " << dir << ": wrote " << built.bricks << " bricks, "
-            << io::mib(built.bytes) << " (read " << built.readSeconds << " s, cut " << built.cutSeconds
+            << io::mib(double(built.bytes)) << " (read " << built.readSeconds << " s, cut " << built.cutSeconds
             << " s, write " << built.writeSeconds << " s)\n";
-  opened = bricks::BrickCache::open(dir, key, view.mesh.array);
+  opened = bricks::BrickCache::open(dir, scene::brickCacheKey(view.mesh, budget), view.mesh.array);
   if (!opened.cache) throw Error("--brick-cache " + dir + ": the cache just written does not open: " + opened.whyNot);
   return opened;
 }

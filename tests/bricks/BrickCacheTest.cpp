@@ -131,6 +131,8 @@ TEST(BrickCache, AnArrayAndABudgetAsked) {
   other.budget.brickCells = 301;
   const auto differs = BrickCache::open(w.dir, other, "");
   EXPECT_EQ(differs.whyNot, "stale: it was cut with --brick-cells 300, not --brick-cells 301");
+  ASSERT_TRUE(differs.cutWith) << "a readable manifest says what it was cut with";
+  EXPECT_EQ(differs.cutWith->brickCells, std::optional<std::size_t>(300));
 }
 
 TEST(BrickCache, TheSameBytesWrittenAnotherWayAreTheSameBudget) {
@@ -195,6 +197,7 @@ TEST(BrickCache, AbsentIncompleteTruncatedOrCorruptIsRefusedWithTheReason) {
   edited.replace(edited.find("\"cells\": "), 9, "\"cells\":  ");
   test::writeFile(manifest, edited);
   EXPECT_EQ(why(), "corrupt: " + manifest + "'s checksum does not match its text");
+  EXPECT_FALSE(BrickCache::open(w.dir, w.key, "").cutWith) << "nothing is taken from a corrupt manifest";
   test::writeFile(manifest, text.substr(0, text.size() / 2));
   EXPECT_EQ(why(), "corrupt: " + manifest + " has no checksum line (truncated?)");
   fs::remove(manifest);

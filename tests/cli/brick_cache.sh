@@ -58,8 +58,13 @@ expect_log "after a killed write" "brick cache .*mesh.bricks: absent; writing it
 left=$(find "$dir" -maxdepth 1 -name 'mesh.bricks.*')
 if [[ -n "$left" ]]; then echo "FAIL: the killed write's $left was not cleaned up"; fail=1; fi
 
-# Without a budget: a usable cache is drawn with its own, an unusable one is an error.
+# Without a budget: a usable cache is drawn with its own, a stale one is cut again with
+# the budget it was cut with, and one without a readable manifest is an error.
 check "no budget, a good cache" "${render[@]}" --brick-cache "$cache" -o "$dir/again.exr"
+touch -d '+2 minutes' "$mesh"
+check "no budget, a stale cache" "${render[@]}" --brick-cache "$cache" -o "$dir/again.exr"
+expect_log "no budget, a stale cache" "stale: .*; writing it with the budget it was cut with"
+check "cut as it was" "$ptvr" compare "$dir/again.exr" "$dir/memory.exr" --rmse 0 --max-abs 0
 rm -rf "$cache"
 "${render[@]}" --brick-cache "$cache" -o "$dir/never.exr" >"$dir/last.log" 2>&1 && { echo "FAIL: rendered without a cache or budget"; fail=1; }
 expect_log "no budget, no cache" "--brick-cache .*mesh.bricks: absent; give --brick-cells N or --gpu-memory SIZE to write it"
