@@ -15,6 +15,7 @@ option(PTVR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PTVR_WITH_OSMESA "Build the OSMesa headless backend" ON)
 option(PTVR_WITH_GLFW "Build the GLFW window backend (viewer)" ON)
 option(PTVR_BUILD_PYTHON "Build the Python module (import ptvr) when pybind11 is found" ON)
+option(PTVR_WITH_MPI "Build the MPI front end (mpirun -np N ptvr render) when MPI and IceT are found" ON)
 
 # Warnings on for our own targets only (not for third-party headers).
 add_library(ptvr_warnings INTERFACE)
@@ -43,6 +44,19 @@ if(PTVR_WITH_GLFW)
 endif()
 find_package(VTK 9 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOParallel IOExodus FiltersGeneral)
+
+# MPI and IceT (issue #19): optional; without them the build has no MPI front end.
+set(PTVR_MPI OFF)
+if(PTVR_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+  list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+  find_package(IceT)
+  if(MPI_C_FOUND AND IceT_FOUND)
+    set(PTVR_MPI ON)
+  else()
+    message(STATUS "ptvr: no MPI front end (MPI found: ${MPI_C_FOUND}, IceT found: ${IceT_FOUND})")
+  endif()
+endif()
 
 include(cmake/EmbedFiles.cmake)
 include(cmake/LinkChecks.cmake)

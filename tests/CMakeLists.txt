@@ -27,7 +27,7 @@ function(ptvr_cli_error name regex)
   set_tests_properties(cli.error.${name} PROPERTIES LABELS cpu)
 endfunction()
 
-foreach(dir core io bricks gl image render reference raycast culling integration stages hapt sort scene iso stability play fuzz bench cli viewer python)
+foreach(dir core io bricks gl image render reference raycast culling integration stages hapt sort scene iso stability play fuzz bench cli mpi viewer python)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -16,6 +16,10 @@ packages=(
   libdeflate-dev
   # the brick cache's checksums (XXH3)
   libxxhash-dev
+  # many machines (issue #19): OpenMPI, and IceT, which Debian ships inside ParaView
+  # (paraview: libvtkIceT*-pv5.11; paraview-dev: its headers). No recommends: ParaView's
+  # recommended python3-paraview conflicts with python3-vtk9.
+  openmpi-bin libopenmpi-dev paraview-dev
   # transfer-function presets and bench scenes (JSON), command-line parsing
   nlohmann-json3-dev libcli11-dev
   # images: PNG and OpenEXR through their own libraries (start-up cost: README)

@@ -17,6 +17,9 @@
 #include "image/ImageIO.h"
 #include "render/BrickedRenderer.h"
 #include "render/Counters.h"
+#ifdef PTVR_WITH_MPI
+#include "mpi/DistributedRender.h"
+#endif
 #include "scene/BrickCacheBuild.h"
 #include "scene/FrameRenderer.h"
 #include "scene/ViewArgs.h"
@@ -106,34 +109,53 @@ void printStats(const Scene& scene, const MeshLines& mesh, const std::string& re
   os << "camera: " << scene::cameraArgs(scene.camera) << "\n";
 }
 
-// `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale or
-// corrupt (which needs a budget). Says on stderr what it found and did.
-bricks::BrickCache::Opened openBrickCache(const scene::ViewOptions& view, const std::string& dir, bool progress) {
-  const bricks::BudgetOptions& given = view.rendererOptions.bricks;
-  const bricks::CacheKey key = scene::brickCacheKey(view.mesh, given);
-  bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, view.mesh.array);
-  if (opened.cache) return opened;
-  // Without a budget, a cache whose manifest could be read is cut again as it was.
-  const bricks::BudgetOptions budget = given.given() ? given : opened.cutWith.value_or(bricks::BudgetOptions{});
-  if (!budget.given())
-    throw Error("--brick-cache " + dir + ": " + opened.whyNot +
-                "; give --brick-cells N or --gpu-memory SIZE to write it");
-  std::cerr << "ptvr render: brick cache " << dir << ": " << opened.whyNot << "; writing it"
-            << (given.given() ? "" : " with the budget it was cut with") << "\n";
-  const scene::BrickCacheBuild built = scene::buildBrickCache(view.mesh, scene::ArraysNeeded::Mapped, budget, dir, progress);
-  std::cerr << "ptvr render: brick cache " << dir << ": wrote " << built.bricks << " bricks, "
-            << io::mib(double(built.bytes)) << " (read " << built.readSeconds << " s, cut " << built.cutSeconds
-            << " s, write " << built.writeSeconds << " s)\n";
-  opened = bricks::BrickCache::open(dir, scene::brickCacheKey(view.mesh, budget), view.mesh.array);
-  if (!opened.cache) throw Error("--brick-cache " + dir + ": the cache just written does not open: " + opened.whyNot);
-  return opened;
+#ifdef PTVR_WITH_MPI
+// `mpirun -np N ptvr render`: every rank draws its bricks, IceT composites, rank 0 writes
+// the image and prints --stats (ranks, each rank's share and times, the composite).
+int renderDistributed(const mpi::MpiSession& session, const scene::ViewOptions& view, const std::string& out,
+                      const std::string& cacheDir, const std::string& composite, bool progress) {
+  const auto t0 = Clock::now();
+  const glm::dvec3 background = scene::parseBackground(view.background);
+  const mpi::DistributedFrame frame = mpi::renderDistributed(session, view, cacheDir, composite, progress);
+  const double frameSeconds = secondsSince(t0);
+  if (session.rank() != 0) return 0;
+  const auto t1 = Clock::now();
+  writeImage(frame.image, out, glm::vec3(background));
+  const double writeSeconds = secondsSince(t1);
+  if (view.stats) {
+    printStats(frame.scene, {frame.cells, frame.array, 0, {}}, frame.renderer, frame.stats, 0, frameSeconds,
+               writeSeconds);
+    std::ostream& os = std::cerr;
+    os << "ranks: " << session.size() << " (rank 0's counters above; IceT single-image strategy "
+       << frame.composite.strategy << ")\n";
+    os << std::fixed << std::setprecision(2);
+    for (std::size_t r = 0; r < frame.ranks.size(); ++r) {
+      const mpi::RankReport& rr = frame.ranks[r];
+      os << "  rank " << r << ": " << std::setprecision(0) << rr.bricks << " bricks, " << rr.cells << " cells, load "
+         << std::setprecision(2) << rr.loadSeconds * 1e3 << " ms, render " << rr.renderSeconds * 1e3 << " ms\n";
+    }
+    os << "  composite " << std::setw(10) << frame.composite.seconds * 1e3 << " ms (IceT "
+       << frame.composite.icetSeconds * 1e3 << " ms, rank 0 sent " << std::setprecision(0)
+       << frame.composite.bytesSent << " bytes)\n";
+    os.unsetf(std::ios::floatfield);
+  }
+  std::cerr << "ptvr render: wrote " << out << " (" << frame.scene.width << "x" << frame.scene.height << ", "
+            << frame.renderer << ", " << session.size() << " ranks)\n";
+  return 0;
 }
+#endif
 
 }  // namespace
 
 Run addRenderCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Render a mesh to an image (PNG: 8-bit over the "
-                                           "background; EXR: float premultiplied RGBA)");
+  auto* cmd = app.add_subcommand("render", std::string("Render a mesh to an image (PNG: 8-bit over the "
+                                                       "background; EXR: float premultiplied RGBA)") +
+#ifdef PTVR_WITH_MPI
+                                               "; under mpirun -np N, sort-last over N ranks, composited by IceT"
+#else
+                                               "; this build has no MPI front end (MPI or IceT was not found)"
+#endif
+                                 );
   auto view = std::make_shared<scene::ViewOptions>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
@@ -147,9 +169,21 @@ Run addRenderCommand(CLI::App& app) {
                   "truncated or corrupt is written anew first, which needs --brick-cells or --gpu-memory; "
                   "`ptvr convert --bricks DIR` writes one ahead")
       ->group("Bricks");
-  return [cmd, view, out, progress, cacheDir]() -> int {
+  auto composite = std::make_shared<std::string>("auto");
+#ifdef PTVR_WITH_MPI
+  cmd->add_option("--composite", *composite,
+                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding "
+                  "(every rank draws its bricks; IceT blends the ranks' float images in visibility order)")
+      ->capture_default_str()
+      ->group("MPI");
+#endif
+  return [cmd, view, out, progress, cacheDir, composite]() -> int {
     if (!*cmd) return -1;
     const bool showProgress = *progress || isatty(STDERR_FILENO);
+#ifdef PTVR_WITH_MPI
+    if (const mpi::MpiSession* session = mpi::MpiSession::current())
+      return renderDistributed(*session, *view, *out, *cacheDir, *composite, showProgress);
+#endif
     const auto t0 = Clock::now();
     const glm::dvec3 background = scene::parseBackground(view->background);
     // The mesh, or the brick cache in its place.
@@ -159,7 +193,7 @@ Run addRenderCommand(CLI::App& app) {
     if (cacheDir->empty()) {
       mesh = scene::loadMesh(view->mesh, scene::ArraysNeeded::Mapped);
     } else {
-      cache = openBrickCache(*view, *cacheDir, showProgress);
+      cache = scene::openBrickCache(*view, *cacheDir, showProgress);
     }
     const double loadSeconds = secondsSince(t0);
 

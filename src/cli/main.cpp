@@ -1,5 +1,7 @@
 // ptvr: projected-tetrahedra volume renderer for unstructured tetrahedral meshes.
 #include <iostream>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -8,8 +10,26 @@
 #include "core/Error.h"
 #include "renderers/Builtin.h"
 #include "sort/gl/GlSorters.h"
+#ifdef PTVR_WITH_MPI
+#include "mpi/MpiSession.h"
+#endif
 
 int main(int argc, char** argv) {
+#ifdef PTVR_WITH_MPI
+  // Under mpirun, every rank runs this main; MPI starts only then (mpi/MpiSession.h).
+  std::unique_ptr<ptvr::mpi::MpiSession> mpi;
+  if (ptvr::mpi::launchedByMpirun()) {
+    mpi = std::make_unique<ptvr::mpi::MpiSession>(&argc, &argv);
+    std::string line;
+    for (int i = 1; i < argc; ++i) line += std::string(argv[i]) + '\0';
+    try {
+      mpi->requireSame("command line", line);
+    } catch (const ptvr::Error& e) {
+      if (mpi->rank() == 0) std::cerr << "ptvr: error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+#endif
   ptvr::registerBuiltinRenderers();
   ptvr::registerGlSorters();  // bitonic joins the CPU sorters: --sorter, --help, bench modes
   CLI::App app{"ptvr: volume rendering of unstructured tetrahedral meshes "

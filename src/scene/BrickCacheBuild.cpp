@@ -1,10 +1,12 @@
 #include "scene/BrickCacheBuild.h"
 
+#include <iostream>
 #include <memory>
 
 #include "bricks/BrickPartition.h"
 #include "core/Clock.h"
 #include "core/Error.h"
+#include "io/NumberFormat.h"
 
 namespace ptvr::scene {
 
@@ -44,6 +46,29 @@ BrickCacheBuild buildBrickCache(const MeshOptions& options, ArraysNeeded needed,
   out.bytes = bricks::writeBrickCache(p, summary, key, dir, {progress, 0});
   out.writeSeconds = secondsSince(t0);
   return out;
+}
+
+// `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale or
+// corrupt (which needs a budget). Says on stderr what it found and did.
+bricks::BrickCache::Opened openBrickCache(const ViewOptions& view, const std::string& dir, bool progress) {
+  const bricks::BudgetOptions& given = view.rendererOptions.bricks;
+  const bricks::CacheKey key = brickCacheKey(view.mesh, given);
+  bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, view.mesh.array);
+  if (opened.cache) return opened;
+  // Without a budget, a cache whose manifest could be read is cut again as it was.
+  const bricks::BudgetOptions budget = given.given() ? given : opened.cutWith.value_or(bricks::BudgetOptions{});
+  if (!budget.given())
+    throw Error("--brick-cache " + dir + ": " + opened.whyNot +
+                "; give --brick-cells N or --gpu-memory SIZE to write it");
+  std::cerr << "ptvr: brick cache " << dir << ": " << opened.whyNot << "; writing it"
+            << (given.given() ? "" : " with the budget it was cut with") << "\n";
+  const BrickCacheBuild built = buildBrickCache(view.mesh, ArraysNeeded::Mapped, budget, dir, progress);
+  std::cerr << "ptvr: brick cache " << dir << ": wrote " << built.bricks << " bricks, "
+            << io::mib(double(built.bytes)) << " (read " << built.readSeconds << " s, cut " << built.cutSeconds
+            << " s, write " << built.writeSeconds << " s)\n";
+  opened = bricks::BrickCache::open(dir, brickCacheKey(view.mesh, budget), view.mesh.array);
+  if (!opened.cache) throw Error("--brick-cache " + dir + ": the cache just written does not open: " + opened.whyNot);
+  return opened;
 }
 
 }  // namespace ptvr::scene

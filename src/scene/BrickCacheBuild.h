@@ -28,4 +28,9 @@ struct BrickCacheBuild {
 BrickCacheBuild buildBrickCache(const MeshOptions& mesh, ArraysNeeded needed, const bricks::BudgetOptions& budget,
                                 const std::string& dir, bool progress);
 
+// `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale,
+// truncated or corrupt (with the view's budget, or the one a readable manifest says it
+// was cut with; none: Error saying what to give). Says on stderr what it found and did.
+bricks::BrickCache::Opened openBrickCache(const ViewOptions& view, const std::string& dir, bool progress);
+
 }  // namespace ptvr::scene

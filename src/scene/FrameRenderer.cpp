@@ -11,10 +11,15 @@ Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& view, bool p
 
 Frame FrameRenderer::render(const bricks::BrickCache::Opened& cache, const ViewOptions& given, bool progress) {
   if (!cache.cache) throw Error("FrameRenderer: the brick cache is not open (" + cache.whyNot + ")");
+  return render(cache.cache->summary(), cache.partition, cache.cache->budget(), given, progress);
+}
+
+Frame FrameRenderer::render(const MeshSummary& summary, std::shared_ptr<const bricks::BrickPartition> bricks,
+                            const bricks::BudgetOptions& budget, const ViewOptions& given, bool progress) {
   ViewOptions view = given;
-  if (!view.rendererOptions.bricks.given()) view.rendererOptions.bricks = cache.cache->budget();
-  Scene scene = makeScene(cache.cache->summary(), view);
-  scene.bricks = cache.partition;
+  if (!view.rendererOptions.bricks.given()) view.rendererOptions.bricks = budget;
+  Scene scene = makeScene(summary, view);
+  scene.bricks = std::move(bricks);
   return render(std::move(scene), std::move(view), progress);
 }
 

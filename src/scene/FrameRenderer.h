@@ -37,6 +37,10 @@ public:
   // the cache's summary, drawn from its bricks, with the cache's budget when the view
   // gives none.
   Frame render(const bricks::BrickCache::Opened& cache, const ViewOptions& view, bool progress = false);
+  // The same for any bricks of a mesh known by its summary (an MPI rank's share,
+  // mpi/RankRegions.h), cut with `budget` when the view gives none.
+  Frame render(const MeshSummary& summary, std::shared_ptr<const bricks::BrickPartition> bricks,
+               const bricks::BudgetOptions& budget, const ViewOptions& view, bool progress = false);
   // The renderer the last frame drew with (null before the first).
   const Renderer* renderer() const { return renderer_.get(); }
 

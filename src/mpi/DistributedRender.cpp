@@ -1,0 +1,120 @@
+#include "mpi/DistributedRender.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "bricks/BrickCache.h"
+#include "bricks/BrickPartition.h"
+#include "core/Clock.h"
+#include "core/Error.h"
+#include "mpi/RankRegions.h"
+#include "scene/BrickCacheBuild.h"
+#include "scene/FrameRenderer.h"
+
+namespace ptvr::mpi {
+
+namespace {
+
+// Runs `step` on every rank; when it throws on any, every rank throws the first error.
+template <class F>
+void together(const MpiSession& mpi, F&& step) {
+  std::string error;
+  try {
+    step();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (const std::string first = mpi.agreeOnError(error); !first.empty()) throw Error(first);
+}
+
+// Without a budget, bricks of a quarter of each rank's share, so that the k-d subtrees
+// can be balanced between ranks.
+bricks::BudgetOptions defaultBudget(std::size_t cells, int ranks) {
+  bricks::BudgetOptions b;
+  b.brickCells = std::max<std::size_t>(1, (cells + 4 * std::size_t(ranks) - 1) / (4 * std::size_t(ranks)));
+  return b;
+}
+
+}  // namespace
+
+DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptions& given, const std::string& cacheDir,
+                                   const std::string& compositeName, bool progress) {
+  const auto t0 = Clock::now();
+  DistributedFrame out;
+  scene::ViewOptions view = given;
+  std::shared_ptr<const bricks::BrickPartition> whole;
+  MeshSummary summary;
+  bricks::BudgetOptions budget = view.rendererOptions.bricks;
+  std::optional<IceTCompositor> compositor;
+  together(mpi, [&] { compositor.emplace(compositeName); });
+
+  if (!cacheDir.empty()) {
+    // Rank 0 makes sure the cache is there and current; then every rank opens it.
+    together(mpi, [&] {
+      if (mpi.rank() == 0) (void)scene::openBrickCache(view, cacheDir, progress);
+    });
+    bricks::BrickCache::Opened opened;
+    together(mpi, [&] {
+      bricks::BudgetOptions key = budget;
+      opened = bricks::BrickCache::open(cacheDir, scene::brickCacheKey(view.mesh, key), view.mesh.array);
+      if (!opened.cache) throw Error("--brick-cache " + cacheDir + ": " + opened.whyNot);
+    });
+    summary = opened.cache->summary();
+    budget = opened.cache->budget();
+    whole = opened.partition;
+  } else {
+    // Every rank reads the file and cuts it the same way (the partition does not depend
+    // on the thread count), then keeps only its own bricks.
+    together(mpi, [&] {
+      auto mesh = std::make_shared<const TetMesh>(scene::loadMesh(view.mesh, scene::ArraysNeeded::Mapped));
+      summary = summarize(*mesh);
+      if (!budget.given()) budget = defaultBudget(mesh->cellCount(), mpi.size());
+      whole = std::make_shared<const bricks::BrickPartition>(
+          bricks::partitionMesh(std::move(mesh), bricks::makeBudget(budget), {progress && mpi.rank() == 0, 0}));
+    });
+  }
+  const double loadSeconds = secondsSince(t0);
+  const RankRegions regions = assignRanks(*whole, mpi.size());
+  std::shared_ptr<const bricks::BrickPartition> mine = subPartition(*whole, regions, mpi.rank());
+  out.cells = summary.cells;
+
+  scene::FrameRenderer renderer;
+  scene::Frame frame;
+  const auto t1 = Clock::now();
+  together(mpi, [&] {
+    if (mine->bricks.empty()) {
+      // Nothing of the mesh here: a transparent image (the scene, for the camera).
+      view.rendererOptions.bricks = budget;
+      frame.scene = scene::makeScene(summary, view);
+      frame.image = ImageRGBA(frame.scene.width, frame.scene.height);
+      scene::ViewOptions resolved = view;
+      scene::resolveRenderer(resolved);
+      frame.renderer = resolved.renderer;
+    } else {
+      frame = renderer.render(summary, mine, budget, view, progress && mpi.rank() == 0);
+    }
+  });
+  const double renderSeconds = secondsSince(t1);
+  // The ranks front to back in this view: their subtrees' boxes in the bricks' order.
+  const std::vector<int> order = rankOrder(*whole, regions, frame.scene.camera);
+  whole.reset();  // the other ranks' bricks (those held in memory) go
+
+  together(mpi, [&] { out.image = compositor->composite(frame.image, order, out.composite); });
+  out.scene = frame.scene;
+  out.renderer = frame.renderer;
+  out.stats = frame.stats;
+  out.array = summary.arrays.at(frame.scene.array);
+  // Every rank's share and times, for rank 0's --stats.
+  const std::vector<double> bricks = mpi.gather(double(mine->bricks.size()));
+  const std::vector<double> cells = mpi.gather(double(regions.cells[std::size_t(mpi.rank())]));
+  const std::vector<double> render = mpi.gather(renderSeconds);
+  const std::vector<double> load = mpi.gather(loadSeconds);
+  for (std::size_t r = 0; r < bricks.size(); ++r) out.ranks.push_back({bricks[r], cells[r], render[r], load[r]});
+  return out;
+}
+
+}  // namespace ptvr::mpi

@@ -1,0 +1,70 @@
+#include "mpi/MpiSession.h"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#include "core/Error.h"
+#include "core/Hash.h"
+
+namespace ptvr::mpi {
+
+namespace {
+MpiSession* g_session = nullptr;
+}
+
+bool launchedByMpirun() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  MPI_Init(argc, argv);
+  // Errors come back as codes; they end the run with a message, not a silent abort.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  g_session = this;
+}
+
+MpiSession::~MpiSession() {
+  g_session = nullptr;
+  MPI_Finalize();
+}
+
+MpiSession* MpiSession::current() { return g_session; }
+
+std::string MpiSession::agreeOnError(const std::string& error) const {
+  // The lowest rank with an error, then its text.
+  const int mine = error.empty() ? size_ : rank_;
+  int first = size_;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (first == size_) return "";
+  int length = rank_ == first ? int(error.size()) : 0;
+  MPI_Bcast(&length, 1, MPI_INT, first, MPI_COMM_WORLD);
+  std::string text(std::size_t(length), '\0');
+  if (rank_ == first) text = error;
+  MPI_Bcast(text.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
+  return "rank " + std::to_string(first) + ": " + text;
+}
+
+void MpiSession::requireSame(const std::string& what, const std::string& text) const {
+  const auto hash = static_cast<unsigned long long>(fnv1a64(text));
+  unsigned long long root = hash;
+  MPI_Bcast(&root, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  const int differs = hash != root ? rank_ : size_;
+  int first = size_;
+  MPI_Allreduce(&differs, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (first < size_)
+    throw Error("mpirun: rank " + std::to_string(first) + "'s " + what + " differs from rank 0's; every rank must be given the same");
+}
+
+std::vector<double> MpiSession::gather(double value) const {
+  std::vector<double> all(rank_ == 0 ? std::size_t(size_) : 0);
+  MPI_Gather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return all;
+}
+
+}  // namespace ptvr::mpi

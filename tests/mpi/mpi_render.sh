@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# mpirun -np N ptvr render (issue #19): the image equals the single-process image in exact
+# mode (RMSE <= 1e-5) for N = 1, 2, 3, 4 and 8, with the reference renderer and raycast
+# without early termination (a rank cannot know the opacity in front of it), from a view
+# outside and from inside the mesh, from the file and from a brick cache; --stats on rank 0
+# lists the ranks and the composite; a command line that differs across ranks is refused.
+#   mpi_render.sh <mpirun> <ptvr> <mesh> <scratch folder>
+set -u
+mpirun="$1" ptvr="$2" mesh="$3" dir="$4"
+rm -rf "$dir" && mkdir -p "$dir"
+# CI runs as root; OpenMPI refuses that unless told.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# One thread per rank: the ranks share this machine's cores.
+export OMP_NUM_THREADS=1
+run=("$mpirun" --oversubscribe --bind-to none)
+fail=0
+inside="--camera-position -2,-2,0.5 --focal-point 2,2,0.6 --view-angle 80 --clipping-range 0.01,20"
+for renderer in "reference" "raycast --max-opacity 1"; do
+  for view in outside inside; do
+    extra="--azimuth 30 --elevation 20"
+    [ "$view" = inside ] && extra="$inside"
+    name="${renderer%% *}-$view"
+    # shellcheck disable=SC2086
+    "$ptvr" render "$mesh" --renderer $renderer --size 96,72 $extra -o "$dir/$name-single.exr" >"$dir/$name-single.log" 2>&1 ||
+      { echo "FAIL: single process $name"; cat "$dir/$name-single.log"; fail=1; continue; }
+    for n in 1 2 3 4 8; do
+      # shellcheck disable=SC2086
+      if ! timeout 120 "${run[@]}" -np "$n" "$ptvr" render "$mesh" --renderer $renderer --size 96,72 $extra \
+          --stats -o "$dir/$name-$n.exr" >"$dir/$name-$n.log" 2>&1; then
+        echo "FAIL: $name on $n ranks"; cat "$dir/$name-$n.log"; fail=1; continue
+      fi
+      grep -q "^ranks: $n " "$dir/$name-$n.log" || { echo "FAIL: $name on $n ranks: no 'ranks: $n' in --stats"; fail=1; }
+      grep -q "composite .* ms (IceT" "$dir/$name-$n.log" || { echo "FAIL: $name on $n ranks: no composite time"; fail=1; }
+      "$ptvr" compare "$dir/$name-$n.exr" "$dir/$name-single.exr" --rmse 1e-5 --max-abs 1e-4 \
+        --diff "$dir/$name-$n-diff.png" >"$dir/$name-$n-compare.log" 2>&1 ||
+        { echo "FAIL: $name on $n ranks differs from one process:"; cat "$dir/$name-$n-compare.log"; fail=1; }
+    done
+  done
+done
+
+# From a brick cache: rank 0 writes it, every rank reads its own bricks.
+"$ptvr" render "$mesh" --renderer reference --size 96,72 --brick-cells 2000 -o "$dir/cache-single.exr" >/dev/null 2>&1
+if timeout 120 "${run[@]}" -np 3 "$ptvr" render "$mesh" --renderer reference --size 96,72 --brick-cells 2000 \
+    --brick-cache "$dir/post.bricks" -o "$dir/cache-3.exr" >"$dir/cache-3.log" 2>&1; then
+  "$ptvr" compare "$dir/cache-3.exr" "$dir/cache-single.exr" --rmse 1e-5 >/dev/null 2>&1 ||
+    { echo "FAIL: from the brick cache on 3 ranks"; fail=1; }
+else
+  echo "FAIL: from the brick cache on 3 ranks"; cat "$dir/cache-3.log"; fail=1
+fi
+
+# A command line that differs across ranks (MPMD launch) is refused, naming the rank.
+timeout 60 "${run[@]}" -np 1 "$ptvr" render "$mesh" --size 32,24 -o "$dir/never.exr" : \
+  -np 1 "$ptvr" render "$mesh" --size 48,24 -o "$dir/never.exr" >"$dir/differ.log" 2>&1
+rc=$?
+((rc != 0)) || { echo "FAIL: differing command lines ran"; fail=1; }
+grep -q "rank 1's command line differs from rank 0's" "$dir/differ.log" ||
+  { echo "FAIL: the refusal does not name the rank:"; cat "$dir/differ.log"; fail=1; }
+[ -e "$dir/never.exr" ] && { echo "FAIL: an image was written"; fail=1; }
+exit $fail
