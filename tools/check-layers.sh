@@ -49,7 +49,7 @@ LAYERS=(
   "reference hapt"
   "raycast"
   "renderers"
-  "play"
+  "play mpi"
   "bench viewer"
   "cli python"
 )

@@ -30,6 +30,13 @@ int main(int argc, char** argv) {
     }
   }
 #endif
+  const auto quiet = [&] {
+#ifdef PTVR_WITH_MPI
+    return mpi && mpi->rank() != 0;
+#else
+    return false;
+#endif
+  };
   ptvr::registerBuiltinRenderers();
   ptvr::registerGlSorters();  // bitonic joins the CPU sorters: --sorter, --help, bench modes
   CLI::App app{"ptvr: volume rendering of unstructured tetrahedral meshes "
@@ -62,6 +69,9 @@ int main(int argc, char** argv) {
       if (rc >= 0) return rc;
     }
   } catch (const ptvr::Error& e) {
+    // Under mpirun every rank has the same error (agreed, or from the same arguments):
+    // rank 0 says it.
+    if (quiet()) return 1;
     std::cerr << "ptvr: error: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {

@@ -12,3 +12,8 @@ if(TARGET ptvr_mpi)
     set_tests_properties(mpi.render_equals_single_process PROPERTIES LABELS cpu TIMEOUT 400 RUN_SERIAL TRUE)
   endif()
 endif()
+if(TARGET ptvr_mpi AND PTVR_MPIRUN)
+  add_test(NAME mpi.faults_end_every_rank COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mpi_faults.sh"
+    "${PTVR_MPIRUN}" "$<TARGET_FILE:ptvr>" "${PROJECT_SOURCE_DIR}/meshes/post.vtk" "${PTVR_TEST_OUTPUT}/mpi_faults")
+  set_tests_properties(mpi.faults_end_every_rank PROPERTIES LABELS cpu TIMEOUT 120 RUN_SERIAL TRUE)
+endif()

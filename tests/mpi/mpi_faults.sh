@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Faults under mpirun (issue #19): every fault ends every rank, with an error, in under
+# 30 s, and writes no image. A mesh no rank can read: the first rank's error, named. A
+# rank killed mid-render (SIGKILL, as the OOM killer does): mpirun ends the others.
+#   mpi_faults.sh <mpirun> <ptvr> <mesh> <scratch folder>
+set -u
+mpirun="$1" ptvr="$2" mesh="$3" dir="$4"
+rm -rf "$dir" && mkdir -p "$dir"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+run=("$mpirun" --oversubscribe --bind-to none)
+fail=0
+
+start=$SECONDS
+timeout 60 "${run[@]}" -np 3 "$ptvr" render "$dir/missing.vtu" -o "$dir/never.png" >"$dir/missing.log" 2>&1
+rc=$?
+((rc != 0 && rc != 124)) || { echo "FAIL: a missing mesh: rc $rc"; fail=1; }
+grep -q "ptvr: error: rank 0: readMesh: .*missing.vtu" "$dir/missing.log" ||
+  { echo "FAIL: the error does not name the rank and the file:"; cat "$dir/missing.log"; fail=1; }
+(( $(grep -c "ptvr: error:" "$dir/missing.log") == 1 )) || { echo "FAIL: more than rank 0 printed the error"; fail=1; }
+((SECONDS - start < 30)) || { echo "FAIL: a missing mesh took $((SECONDS - start)) s"; fail=1; }
+
+# A long render (the reference at 2048²), one rank killed after a second.
+start=$SECONDS
+timeout 60 "${run[@]}" -np 3 "$ptvr" render "$mesh" --renderer reference --size 2048,2048 -o "$dir/never.png" \
+  >"$dir/killed.log" 2>&1 &
+job=$!
+for _ in $(seq 50); do
+  victim=$(pgrep -f "^$ptvr render $mesh --renderer reference --size 2048,2048" | sort -n | tail -1)
+  [[ -n "$victim" ]] && break
+  sleep 0.1
+done
+sleep 1
+if [[ -z "$victim" ]]; then echo "FAIL: no rank to kill"; fail=1; else kill -9 "$victim"; fi
+wait "$job"
+rc=$?
+((rc != 0 && rc != 124)) || { echo "FAIL: a killed rank: rc $rc (124: still running after 60 s)"; fail=1; }
+((SECONDS - start < 30)) || { echo "FAIL: a killed rank took $((SECONDS - start)) s to end the run"; fail=1; }
+pgrep -f "^$ptvr render $mesh --renderer reference --size 2048,2048" >/dev/null && { echo "FAIL: ranks left running"; fail=1; }
+[ -e "$dir/never.png" ] && { echo "FAIL: an image was written"; fail=1; }
+exit $fail
