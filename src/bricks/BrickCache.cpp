@@ -165,7 +165,7 @@ std::string BrickCache::takeManifest(const std::string& text, const CacheKey& ke
   return "";
 }
 
-std::string BrickCache::checkData(int threads) {
+std::string BrickCache::checkData() {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(dataPath_, ec);
   if (ec) return "incomplete: no " + dataPath_;
@@ -173,20 +173,28 @@ std::string BrickCache::checkData(int threads) {
     return "truncated: " + dataPath_ + " has " + std::to_string(size) + " bytes, the manifest says " +
            std::to_string(dataBytes_);
   for (const Entry& e : entries_)
-    if (e.offset + e.bytes > size) return "corrupt: a brick lies past the end of " + dataPath_;
+    if (e.offset > size || e.bytes > size - e.offset) return "corrupt: a brick lies past the end of " + dataPath_;
   fd_ = ::open(dataPath_.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd_ < 0) return "unreadable: " + dataPath_ + ": " + errnoText(errno);
+  return "";
+}
 
-  // Every brick's checksum, read in chunks (never mapped: mapped pages would count in the
-  // process's resident memory), bricks in parallel.
-  std::vector<std::string> bad(entries_.size());
+std::string BrickCache::checkBricks(const std::vector<std::size_t>& bricks, int threads) const {
+  // Read in chunks (never mapped: mapped pages would count in the process's resident
+  // memory), bricks in parallel.
+  std::vector<std::string> bad(bricks.size());
   const int n = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel num_threads(n)
   {
     std::vector<char> chunk(std::size_t(8) << 20);
 #pragma omp for schedule(dynamic, 1)
-    for (std::int64_t i = 0; i < std::int64_t(entries_.size()); ++i) {
-      const Entry& e = entries_[std::size_t(i)];
+    for (std::int64_t i = 0; i < std::int64_t(bricks.size()); ++i) {
+      const std::size_t b = bricks[std::size_t(i)];
+      if (b >= entries_.size()) {
+        bad[std::size_t(i)] = "corrupt: no brick " + std::to_string(b);
+        continue;
+      }
+      const Entry& e = entries_[b];
       XXH3_state_t* state = XXH3_createState();
       XXH3_64bits_reset(state);
       try {
@@ -196,8 +204,8 @@ std::string BrickCache::checkData(int threads) {
           XXH3_64bits_update(state, chunk.data(), len);
         }
         if (XXH3_64bits_digest(state) != e.checksum)
-          bad[std::size_t(i)] = "corrupt: brick " + std::to_string(i) + " in " + dataPath_ + " does not match its checksum";
-      } catch (const Error& err) {
+          bad[std::size_t(i)] = "corrupt: brick " + std::to_string(b) + " in " + dataPath_ + " does not match its checksum";
+      } catch (const std::exception& err) {
         bad[std::size_t(i)] = std::string("unreadable: ") + err.what();
       }
       XXH3_freeState(state);
@@ -209,7 +217,7 @@ std::string BrickCache::checkData(int threads) {
 }
 
 BrickCache::Opened BrickCache::open(const std::string& dirName, const CacheKey& key, const std::string& array,
-                                    int threads) {
+                                    int threads, bool checkAll) {
   const auto t0 = Clock::now();
   Opened out;
   std::shared_ptr<BrickCache> cache;
@@ -233,7 +241,12 @@ BrickCache::Opened BrickCache::open(const std::string& dirName, const CacheKey& 
   }
   cache->dir_ = dirName;
   cache->dataPath_ = dirName + "/" + kData;
-  if (std::string why = cache->checkData(threads); !why.empty()) return done(why);
+  if (std::string why = cache->checkData(); !why.empty()) return done(why);
+  if (checkAll) {
+    std::vector<std::size_t> all(cache->entries_.size());
+    for (std::size_t b = 0; b < all.size(); ++b) all[b] = b;
+    if (std::string why = cache->checkBricks(all, threads); !why.empty()) return done(why);
+  }
   partition->store = cache;
   out.cache = cache;
   out.partition = partition;

@@ -69,7 +69,12 @@ public:
   // Opens DIR when it is a complete cache of `key` holding the point array `array` (empty:
   // any; the first is then mapped). Never throws for what is wrong with the cache: that
   // is whyNot.
-  static Opened open(const std::string& dir, const CacheKey& key, const std::string& array, int threads = 0);
+  // `checkBricks` false: the bricks' checksums are left to checkBricks() (an MPI rank
+  // checks only the bricks it reads); sizes and the manifest are checked either way.
+  static Opened open(const std::string& dir, const CacheKey& key, const std::string& array, int threads = 0,
+                     bool checkBricks = true);
+  // Why some of `bricks` do not match their checksums ("corrupt: brick N ..."), or "".
+  std::string checkBricks(const std::vector<std::size_t>& bricks, int threads = 0) const;
 
   const std::string& dir() const { return dir_; }
   const MeshSummary& summary() const { return summary_; }
@@ -95,7 +100,7 @@ private:
   static std::string readManifest(const std::string& path, std::string& text);
   std::string takeManifest(const std::string& text, const CacheKey& key, const std::string& array,
                            BrickPartition& partition);
-  std::string checkData(int threads);
+  std::string checkData();
   std::string dir_, dataPath_;
   CacheKey key_;
   bool keyRead_ = false;

@@ -50,6 +50,7 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
   MeshSummary summary;
   bricks::BudgetOptions budget = view.rendererOptions.bricks;
   std::optional<IceTCompositor> compositor;
+  std::shared_ptr<const bricks::BrickCache> cache;
   together(mpi, [&] { compositor.emplace(compositeName); });
 
   if (!cacheDir.empty()) {
@@ -57,12 +58,14 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
     together(mpi, [&] {
       if (mpi.rank() == 0) (void)scene::openBrickCache(view, cacheDir, progress);
     });
+    // Rank 0 checked every brick; the others check the ones they will read, below.
     bricks::BrickCache::Opened opened;
     together(mpi, [&] {
-      bricks::BudgetOptions key = budget;
-      opened = bricks::BrickCache::open(cacheDir, scene::brickCacheKey(view.mesh, key), view.mesh.array);
+      opened = bricks::BrickCache::open(cacheDir, scene::brickCacheKey(view.mesh, budget), view.mesh.array, 0,
+                                        mpi.rank() == 0);
       if (!opened.cache) throw Error("--brick-cache " + cacheDir + ": " + opened.whyNot);
     });
+    cache = opened.cache;
     summary = opened.cache->summary();
     budget = opened.cache->budget();
     whole = opened.partition;
@@ -79,6 +82,12 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
   }
   const double loadSeconds = secondsSince(t0);
   const RankRegions regions = assignRanks(*whole, mpi.size());
+  if (cache)  // every rank takes part (a collective); rank 0 checked them all already
+    together(mpi, [&] {
+      if (mpi.rank() == 0) return;
+      if (std::string why = cache->checkBricks(regions.bricks[std::size_t(mpi.rank())]); !why.empty())
+        throw Error("--brick-cache " + cacheDir + ": " + why);
+    });
   std::shared_ptr<const bricks::BrickPartition> mine = subPartition(*whole, regions, mpi.rank());
   out.cells = summary.cells;
 

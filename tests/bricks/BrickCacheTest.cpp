@@ -206,6 +206,20 @@ TEST(BrickCache, AbsentIncompleteTruncatedOrCorruptIsRefusedWithTheReason) {
   EXPECT_EQ(why(), "");
 }
 
+TEST(BrickCache, ARankChecksOnlyTheBricksItReads) {
+  const Written w = writeTurnedGrid(test::scratchDirFor("bricks"));
+  const std::size_t last = w.partition.bricks.size() - 1;
+  flipByte(w.dir + "/bricks.bin", std::size_t(fs::file_size(w.dir + "/bricks.bin")) - 100);  // in the last brick
+  EXPECT_FALSE(BrickCache::open(w.dir, w.key, "").cache) << "checked whole, it is corrupt";
+  const auto opened = BrickCache::open(w.dir, w.key, "", 0, false);
+  ASSERT_TRUE(opened.cache) << opened.whyNot;
+  std::vector<std::size_t> others;
+  for (std::size_t b = 0; b < last; ++b) others.push_back(b);
+  EXPECT_EQ(opened.cache->checkBricks(others), "");
+  EXPECT_NE(opened.cache->checkBricks({0, last}).find("corrupt: brick " + std::to_string(last)), std::string::npos);
+  EXPECT_NE(opened.cache->checkBricks({last + 5}).find("corrupt: no brick"), std::string::npos);
+}
+
 TEST(BrickCache, AnotherVersionIsStale) {
   const Written w = writeTurnedGrid(test::scratchDirFor("bricks"));
   const std::string manifest = w.dir + "/manifest.json";
