@@ -101,7 +101,10 @@ std::string BrickCache::takeManifest(const std::string& text, const CacheKey& ke
   if (!key.budget.given()) asked.budget = key_.budget;  // no budget given: the cache's
   CacheKey had = key_;
   if (sameBudget(had.budget, asked.budget)) had.budget = asked.budget;
+  had.array = asked.array;  // the array is checked below, against what the cache holds
   if (!(had == asked)) return "stale: " + keyDifference(key_, asked);
+  if (array.empty() && !key_.array.empty())
+    return "stale: it was written for --array " + key_.array + ", and no --array asks for the file's first";
 
   const json& s = body.at("summary");
   summary_.sourcePath = s.at("source_path").get<std::string>();
@@ -111,7 +114,7 @@ std::string BrickCache::takeManifest(const std::string& text, const CacheKey& ke
   summary_.vertices = s.at("vertices");
   for (const json& a : s.at("arrays")) {
     summary_.arrays.push_back(a.at("name").get<std::string>());
-    summary_.ranges.push_back({a.at("lo").get<float>(), a.at("hi").get<float>()});
+    summary_.ranges.push_back({float(numberFrom(a.at("lo"))), float(numberFrom(a.at("hi")))});
   }
   if (!array.empty() && std::find(summary_.arrays.begin(), summary_.arrays.end(), array) == summary_.arrays.end()) {
     std::string names;
@@ -149,17 +152,30 @@ std::string BrickCache::takeManifest(const std::string& text, const CacheKey& ke
     partition.bricks.push_back(brick);
     entries_.push_back(e);
   }
-  // The tree names every brick once, and only bricks there are.
+  // The tree, walked from its root, reaches every node once, splits on an axis, and names
+  // every brick once (a tree that does not would hang or overrun backToFront).
+  if (partition.nodes.empty()) return "corrupt: the k-d tree has no root";
   std::vector<int> named(partition.bricks.size(), 0);
-  for (const KdNode& n : partition.nodes) {
-    if (n.leaf() && std::size_t(n.brick) >= named.size())
-      return "corrupt: the k-d tree names brick " + std::to_string(n.brick);
-    if (n.leaf()) ++named[std::size_t(n.brick)];
-    for (int c : n.child)
-      if (!n.leaf() && (c < 0 || std::size_t(c) >= partition.nodes.size()))
-        return "corrupt: the k-d tree has a child out of range";
+  std::vector<char> seen(partition.nodes.size(), 0);
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const int at = stack.back();
+    stack.pop_back();
+    if (at < 0 || std::size_t(at) >= partition.nodes.size() || seen[std::size_t(at)])
+      return "corrupt: the k-d tree is not a tree (node " + std::to_string(at) + ")";
+    seen[std::size_t(at)] = 1;
+    const KdNode& n = partition.nodes[std::size_t(at)];
+    if (n.leaf()) {
+      if (std::size_t(n.brick) >= named.size()) return "corrupt: the k-d tree names brick " + std::to_string(n.brick);
+      ++named[std::size_t(n.brick)];
+      continue;
+    }
+    if (n.axis < 0 || n.axis > 2) return "corrupt: a k-d node splits on axis " + std::to_string(n.axis);
+    stack.push_back(n.child[0]);
+    stack.push_back(n.child[1]);
   }
-  if (partition.nodes.empty() || std::count(named.begin(), named.end(), 1) != std::ptrdiff_t(named.size()))
+  if (std::count(seen.begin(), seen.end(), 1) != std::ptrdiff_t(seen.size()) ||
+      std::count(named.begin(), named.end(), 1) != std::ptrdiff_t(named.size()))
     return "corrupt: the k-d tree does not name each brick once";
   dataBytes_ = body.at("data").at("bytes");
   return "";
@@ -186,7 +202,7 @@ std::string BrickCache::checkBricks(const std::vector<std::size_t>& bricks, int 
   const int n = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel num_threads(n)
   {
-    std::vector<char> chunk(std::size_t(8) << 20);
+    std::vector<char> chunk;
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t i = 0; i < std::int64_t(bricks.size()); ++i) {
       const std::size_t b = bricks[std::size_t(i)];
@@ -198,6 +214,7 @@ std::string BrickCache::checkBricks(const std::vector<std::size_t>& bricks, int 
       XXH3_state_t* state = XXH3_createState();
       XXH3_64bits_reset(state);
       try {
+        if (chunk.empty()) chunk.resize(std::size_t(8) << 20);
         for (std::size_t at = 0; at < e.bytes; at += chunk.size()) {
           const std::size_t len = std::min(chunk.size(), e.bytes - at);
           readAll(fd_, dataPath_, chunk.data(), len, e.offset + at);

@@ -11,7 +11,7 @@
 //   DIR/bricks.bin     each brick's positions, cells, face adjacency and point arrays,
 //                      raw little-endian, at 64-byte aligned offsets.
 //
-// Written atomically: into DIR.partial-<pid>, every file synced, then renamed onto DIR;
+// Written atomically: into DIR.partial-<host>-<pid>, every file synced, then renamed onto DIR;
 // a failed write (a full disk included) removes it, so a half-written cache is never
 // under DIR's name. Opened only when the manifest's checksum, version and key match and
 // bricks.bin has the size and every brick the checksum the manifest gives; load()
@@ -39,6 +39,9 @@ struct CacheKey {
   int timeStep = 0;
   bool sanitize = false;
   BudgetOptions budget;        // as given
+  // --array as given when it was written: "" means the bricks hold the file's first array
+  // first (or every array); a cache written for one named array serves only that name.
+  std::string array;
   bool operator==(const CacheKey&) const = default;
 };
 

@@ -1,9 +1,13 @@
 #include "bricks/BrickCacheFormat.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstring>
 
 #include <xxhash.h>
+
+#include "core/Error.h"
 
 namespace ptvr::bricks::format {
 
@@ -43,7 +47,8 @@ json keyJson(const CacheKey& k) {
   budget["brick_cells"] = k.budget.brickCells ? json(*k.budget.brickCells) : json(nullptr);
   budget["gpu_memory"] = k.budget.gpuMemory ? json(*k.budget.gpuMemory) : json(nullptr);
   return {{"source", identity(k.source)}, {"q", identity(k.q)},       {"format", k.format},
-          {"time_step", k.timeStep},     {"sanitize", k.sanitize},    {"budget", budget}};
+          {"time_step", k.timeStep},     {"sanitize", k.sanitize},    {"budget", budget},
+          {"array", k.array}};
 }
 
 CacheKey keyFrom(const json& j) {
@@ -60,21 +65,36 @@ CacheKey keyFrom(const json& j) {
   k.format = j.at("format").get<std::string>();
   k.timeStep = j.at("time_step").get<int>();
   k.sanitize = j.at("sanitize").get<bool>();
+  k.array = j.at("array").get<std::string>();
   const json& b = j.at("budget");
   if (!b.at("brick_cells").is_null()) k.budget.brickCells = b.at("brick_cells").get<std::size_t>();
   if (!b.at("gpu_memory").is_null()) k.budget.gpuMemory = b.at("gpu_memory").get<std::string>();
   return k;
 }
 
-json vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
-glm::dvec3 vec3From(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+json number(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+}
+
+double numberFrom(const json& j) {
+  if (!j.is_string()) return j.get<double>();
+  const std::string s = j.get<std::string>();
+  if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  throw Error("'" + s + "' is not a number");
+}
+
+json vec3(const glm::dvec3& v) { return json::array({number(v.x), number(v.y), number(v.z)}); }
+glm::dvec3 vec3From(const json& j) { return {numberFrom(j.at(0)), numberFrom(j.at(1)), numberFrom(j.at(2))}; }
 
 json statsJson(const PartitionStats& s) {
   return {{"source_cells", s.sourceCells},       {"source_vertices", s.sourceVertices},
           {"cells", s.cells},                    {"vertices", s.vertices},
           {"cut_cells", s.cutCells},             {"new_vertices", s.newVertices},
           {"snapped_vertices", s.snappedVertices}, {"slivers", s.slivers},
-          {"min_shape_ratio", s.minShapeRatio},  {"over_budget", s.overBudget},
+          {"min_shape_ratio", number(s.minShapeRatio)},  {"over_budget", s.overBudget},
           {"seconds", s.seconds}};
 }
 
@@ -88,7 +108,7 @@ PartitionStats statsFrom(const json& j) {
   s.newVertices = j.at("new_vertices");
   s.snappedVertices = j.at("snapped_vertices");
   s.slivers = j.at("slivers");
-  s.minShapeRatio = j.at("min_shape_ratio");
+  s.minShapeRatio = numberFrom(j.at("min_shape_ratio"));
   s.overBudget = j.at("over_budget");
   s.seconds = j.at("seconds");
   return s;

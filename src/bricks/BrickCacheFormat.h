@@ -44,6 +44,10 @@ std::string errnoText(int e);
 
 json keyJson(const CacheKey& k);
 CacheKey keyFrom(const json& j);
+// A number as JSON, non-finite ones as the strings "nan", "inf", "-inf" (JSON has no
+// such numbers; a NaN in an array's range must not make the cache unreadable).
+json number(double v);
+double numberFrom(const json& j);
 json vec3(const glm::dvec3& v);
 glm::dvec3 vec3From(const json& j);
 json statsJson(const PartitionStats& s);

@@ -47,16 +47,30 @@ void syncDirectory(const std::string& dir) {
   ::close(fd);
 }
 
-// Removes what writers that died left: DIR.partial-<pid> of processes no longer running.
-void removeDeadPartials(const fs::path& dir) {
+// This writer's tag in the names of its folders beside DIR: "<host>-<pid>", so that writers
+// on the hosts of a shared file system never take each other's folders.
+std::string writerTag() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  return std::string(host) + "-" + std::to_string(::getpid());
+}
+
+// Removes what writers on this host that died left: DIR.partial-<host>-<pid> and
+// DIR.old-<host>-<pid> of processes no longer running.
+void removeDeadWriters(const fs::path& dir) {
   std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  const std::string prefix = dir.filename().string() + ".partial-";
-  for (const auto& e : fs::directory_iterator(parent, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  const std::string tag = writerTag();
+  const std::string host = tag.substr(0, tag.rfind('-') + 1);
+  for (const char* kind : {".partial-", ".old-"}) {
+    const std::string prefix = dir.filename().string() + kind + host;
+    for (const auto& e : fs::directory_iterator(parent, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(prefix, 0) != 0) continue;
+      char* end = nullptr;
+      const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+      if (pid > 0 && *end == '\0' && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+    }
   }
 }
 
@@ -112,9 +126,9 @@ void writeData(const BrickPartition& p, std::vector<BrickCache::Entry>& entries,
       XXH3_freeState(state);
       entries[b].nonManifoldFaces = m.nonManifoldFaces();
       progress.advance(entries[b].bytes);
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {  // Error, or bad_alloc: nothing may leave the loop
 #pragma omp critical(ptvr_brick_cache_write)
-      if (!failed.exchange(true)) failure = e.what();
+      if (!failed.exchange(true)) failure = "brick cache: brick " + std::to_string(b) + ": " + e.what();
     }
   }
   // The file's full size, so that a reader can tell it complete (the last brick's
@@ -140,7 +154,7 @@ json manifestBody(const BrickPartition& p, const MeshSummary& summary, const Cac
   body["key"] = keyJson(key);
   json arrays = json::array();
   for (std::size_t a = 0; a < summary.arrays.size(); ++a)
-    arrays.push_back({{"name", summary.arrays[a]}, {"lo", summary.ranges[a].lo}, {"hi", summary.ranges[a].hi}});
+    arrays.push_back({{"name", summary.arrays[a]}, {"lo", number(summary.ranges[a].lo)}, {"hi", number(summary.ranges[a].hi)}});
   body["summary"] = {{"source_path", summary.sourcePath}, {"lo", vec3(summary.bounds.lo)},
                      {"hi", vec3(summary.bounds.hi)},     {"cells", summary.cells},
                      {"vertices", summary.vertices},      {"arrays", arrays}};
@@ -164,7 +178,9 @@ json manifestBody(const BrickPartition& p, const MeshSummary& summary, const Cac
 
 // Checks that `dir` can be written: a folder's name, in a folder, not a file.
 fs::path cacheFolder(const std::string& dirName) {
-  const fs::path dir = fs::path(dirName).lexically_normal();
+  std::string name = dirName;
+  while (name.size() > 1 && name.back() == '/') name.pop_back();  // "DIR/" names DIR
+  const fs::path dir = fs::path(name).lexically_normal();
   if (dir.filename().empty()) throw Error("brick cache: '" + dirName + "' names no directory");
   std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
@@ -180,8 +196,9 @@ fs::path cacheFolder(const std::string& dirName) {
 std::size_t writeBrickCache(const BrickPartition& p, const MeshSummary& summary, const CacheKey& key,
                             const std::string& dirName, const CacheWriteOptions& options) {
   const fs::path dir = cacheFolder(dirName);
-  removeDeadPartials(dir);
-  const std::string tmp = dir.string() + ".partial-" + std::to_string(::getpid());
+  removeDeadWriters(dir);
+  const std::string tag = writerTag();
+  const std::string tmp = dir.string() + ".partial-" + tag;
   std::error_code ec;
   fs::remove_all(tmp, ec);
   if (!fs::create_directory(tmp, ec))
@@ -204,14 +221,23 @@ std::size_t writeBrickCache(const BrickPartition& p, const MeshSummary& summary,
     ::close(fd);
     syncDirectory(tmp);
 
-    // Into place: an old cache (stale) moves aside first, then goes.
-    const std::string old = dir.string() + ".old-" + std::to_string(::getpid());
+    // Into place: an old cache (stale) moves aside first, then goes; when the new one
+    // cannot take its place, the old one goes back.
+    const std::string old = dir.string() + ".old-" + tag;
+    fs::remove_all(old, ec);
+    bool movedOld = false;
     if (fs::exists(dir, ec)) {
       fs::rename(dir, old, ec);
       if (ec) throw Error("brick cache: cannot move the old " + dir.string() + " aside: " + ec.message());
+      movedOld = true;
     }
     fs::rename(tmp, dir, ec);
-    if (ec) throw Error("brick cache: cannot move " + tmp + " onto " + dir.string() + ": " + ec.message());
+    if (ec) {
+      std::error_code ignored;
+      if (movedOld) fs::rename(old, dir, ignored);
+      throw Error("brick cache: cannot move " + tmp + " onto " + dir.string() + ": " + ec.message() +
+                  " (another writer's cache may have taken its place)");
+    }
     syncDirectory(dir.parent_path().empty() ? "." : dir.parent_path().string());
     fs::remove_all(old, ec);
     return total + manifest.size();

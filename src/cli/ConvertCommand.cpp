@@ -42,7 +42,8 @@ Run addConvertCommand(CLI::App& app) {
     }
     if (!cacheDir->empty()) {
       const scene::BrickCacheBuild b =
-          scene::buildBrickCache(*mesh, scene::ArraysNeeded::All, *budget, *cacheDir, isatty(STDERR_FILENO) != 0);
+          scene::buildBrickCache(*mesh, scene::ArraysNeeded::All, *budget, *cacheDir,
+                                 isatty(STDERR_FILENO) != 0, "convert --bricks");
       std::cerr << "ptvr convert: wrote the brick cache " << *cacheDir << ": " << b.bricks << " bricks of "
                 << b.cells << " tetrahedra (+" << b.cellsAdded << " by clipping), " << b.arrays << " point arrays, "
                 << io::mib(double(b.bytes)) << "; read " << b.readSeconds << " s, cut " << b.cutSeconds

@@ -63,6 +63,15 @@ int main(int argc, char** argv) {
     std::cerr << "ptvr: error: " << e.what() << "\n";
     return 1;
   }
+#ifdef PTVR_WITH_MPI
+  // Only render runs as many ranks; anything else would run N times over the same files.
+  if (mpi && mpi->size() > 1 && !app.got_subcommand("render")) {
+    if (mpi->rank() == 0)
+      std::cerr << "ptvr: error: under mpirun only `ptvr render` runs (sort-last over the ranks); run "
+                << app.get_subcommands().front()->get_name() << " as one process\n";
+    return 1;
+  }
+#endif
   try {
     for (auto& run : commands) {
       const int rc = run();

@@ -26,7 +26,9 @@ void together(const MpiSession& mpi, F&& step) {
   try {
     step();
   } catch (const std::exception& e) {
-    error = e.what();
+    error = *e.what() ? e.what() : "an error without a message";
+  } catch (...) {
+    error = "an unknown exception";
   }
   if (const std::string first = mpi.agreeOnError(error); !first.empty()) throw Error(first);
 }
@@ -58,11 +60,11 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
     together(mpi, [&] {
       if (mpi.rank() == 0) (void)scene::openBrickCache(view, cacheDir, progress);
     });
-    // Rank 0 checked every brick; the others check the ones they will read, below.
+    // Rank 0 checked every brick as it opened (or wrote) the cache; the others check the
+    // ones they will read, below.
     bricks::BrickCache::Opened opened;
     together(mpi, [&] {
-      opened = bricks::BrickCache::open(cacheDir, scene::brickCacheKey(view.mesh, budget), view.mesh.array, 0,
-                                        mpi.rank() == 0);
+      opened = bricks::BrickCache::open(cacheDir, scene::brickCacheKey(view.mesh, budget), view.mesh.array, 0, false);
       if (!opened.cache) throw Error("--brick-cache " + cacheDir + ": " + opened.whyNot);
     });
     cache = opened.cache;
@@ -80,6 +82,16 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
           bricks::partitionMesh(std::move(mesh), bricks::makeBudget(budget), {progress && mpi.rank() == 0, 0}));
     });
   }
+  // Every rank must have cut the same bricks (the same tree, the same counts), or their
+  // shares and the composite order would not agree.
+  together(mpi, [&] {
+    std::string tree;
+    for (const bricks::KdNode& n : whole->nodes)
+      tree += std::to_string(n.axis) + ":" + std::string(reinterpret_cast<const char*>(&n.split), sizeof n.split) +
+              ":" + std::to_string(n.brick) + ";";
+    for (const bricks::Brick& b : whole->bricks) tree += std::to_string(b.cells) + ",";
+    mpi.requireSame("brick partition", tree);
+  });
   const double loadSeconds = secondsSince(t0);
   const RankRegions regions = assignRanks(*whole, mpi.size());
   if (cache)  // every rank takes part (a collective); rank 0 checked them all already

@@ -21,9 +21,11 @@ bool launchedByMpirun() {
 }
 
 MpiSession::MpiSession(int* argc, char*** argv) {
-  MPI_Init(argc, argv);
-  // Errors come back as codes; they end the run with a message, not a silent abort.
-  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  // Funneled: OpenMP threads and the brick reader work between MPI calls, which only the
+  // main thread makes. MPI's own errors stay fatal (MPI_ERRORS_ARE_FATAL, the default): a
+  // failed collective ends the whole job (mpirun says which rank), never a hang.
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   g_session = this;

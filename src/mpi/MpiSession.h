@@ -25,7 +25,7 @@ public:
   // rank's error with its rank number ("rank 2: ..."), or "" when no rank has one. A
   // collective: every rank must call it.
   std::string agreeOnError(const std::string& error) const;
-  // Throws Error on every rank when `text` (e.g. the command line) is not the same on all
+  // Throws Error on every rank when `text` (e.g. the command line, the bricks) is not the same on all
   // ranks, naming the first rank that differs from rank 0.
   void requireSame(const std::string& what, const std::string& text) const;
   // Rank 0 gets every rank's `value`; the others an empty vector.

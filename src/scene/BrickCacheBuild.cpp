@@ -10,10 +10,11 @@
 
 namespace ptvr::scene {
 
-bricks::CacheKey brickCacheKey(const MeshOptions& mesh, const bricks::BudgetOptions& budget) {
+bricks::CacheKey brickCacheKey(const MeshOptions& mesh, const bricks::BudgetOptions& budget, const std::string& who) {
   bricks::CacheKey key;
-  key.source = io::identifyFile(mesh.path, "--brick-cache");
-  key.q = io::identifyFile(mesh.qFile, "--brick-cache");
+  key.source = io::identifyFile(mesh.path, who);
+  key.q = io::identifyFile(mesh.qFile, who);
+  key.array = mesh.array;
   key.format = mesh.format;
   key.timeStep = mesh.timeStep;
   key.sanitize = mesh.sanitize;
@@ -22,11 +23,10 @@ bricks::CacheKey brickCacheKey(const MeshOptions& mesh, const bricks::BudgetOpti
 }
 
 BrickCacheBuild buildBrickCache(const MeshOptions& options, ArraysNeeded needed, const bricks::BudgetOptions& given,
-                                const std::string& dir, bool progress) {
-  if (!given.given())
-    throw Error("--brick-cache " + dir + ": making a brick cache needs --brick-cells N or --gpu-memory SIZE");
+                                const std::string& dir, bool progress, const std::string& who) {
+  if (!given.given()) throw Error(who + " " + dir + ": making a brick cache needs --brick-cells N or --gpu-memory SIZE");
   const bricks::Budget budget = bricks::makeBudget(given);  // option errors before the read
-  const bricks::CacheKey key = brickCacheKey(options, given);
+  const bricks::CacheKey key = brickCacheKey(options, given, who);
   BrickCacheBuild out;
   auto t0 = Clock::now();
   auto mesh = std::make_shared<const TetMesh>(loadMesh(options, needed));
@@ -52,6 +52,7 @@ BrickCacheBuild buildBrickCache(const MeshOptions& options, ArraysNeeded needed,
 // corrupt (which needs a budget). Says on stderr what it found and did.
 bricks::BrickCache::Opened openBrickCache(const ViewOptions& view, const std::string& dir, bool progress) {
   const bricks::BudgetOptions& given = view.rendererOptions.bricks;
+  if (given.given()) (void)bricks::makeBudget(given);  // the options' own errors first, named
   const bricks::CacheKey key = brickCacheKey(view.mesh, given);
   bricks::BrickCache::Opened opened = bricks::BrickCache::open(dir, key, view.mesh.array);
   if (opened.cache) return opened;

@@ -14,7 +14,9 @@ namespace ptvr::scene {
 
 // The key of a cache of the mesh `mesh` names, cut with `budget`. Throws Error naming the
 // file when it cannot be read.
-bricks::CacheKey brickCacheKey(const MeshOptions& mesh, const bricks::BudgetOptions& budget);
+// `who` starts the messages ("--brick-cache", "convert --bricks").
+bricks::CacheKey brickCacheKey(const MeshOptions& mesh, const bricks::BudgetOptions& budget,
+                               const std::string& who = "--brick-cache");
 
 struct BrickCacheBuild {
   std::size_t cells = 0, vertices = 0;  // the mesh's
@@ -26,7 +28,7 @@ struct BrickCacheBuild {
 // Reads the mesh (the arrays `needed` says), cuts it with `budget` (which must be given)
 // and writes the cache `dir`. Throws Error naming the option, the file or the cause.
 BrickCacheBuild buildBrickCache(const MeshOptions& mesh, ArraysNeeded needed, const bricks::BudgetOptions& budget,
-                                const std::string& dir, bool progress);
+                                const std::string& dir, bool progress, const std::string& who = "--brick-cache");
 
 // `--brick-cache DIR`: the cache opened, after writing it when it is absent, stale,
 // truncated or corrupt (with the view's budget, or the one a readable manifest says it

@@ -13,6 +13,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -218,6 +220,33 @@ TEST(BrickCache, ARankChecksOnlyTheBricksItReads) {
   EXPECT_EQ(opened.cache->checkBricks(others), "");
   EXPECT_NE(opened.cache->checkBricks({0, last}).find("corrupt: brick " + std::to_string(last)), std::string::npos);
   EXPECT_NE(opened.cache->checkBricks({last + 5}).find("corrupt: no brick"), std::string::npos);
+}
+
+TEST(BrickCache, ANonFiniteRangeAndATrailingSlash) {
+  const fs::path scratch = test::scratchDirFor("bricks");
+  auto m = std::make_shared<TetMesh>(test::turnedGrid(5));
+  m->arrays[0].values[3] = std::numeric_limits<float>::quiet_NaN();  // a fill value
+  m->arrays.push_back({"inf", std::vector<float>(m->vertexCount(), std::numeric_limits<float>::infinity()), 0});
+  const BrickPartition p = partitionMesh(m, makeBudget({300, std::nullopt}));
+  const MeshSummary s = summarize(*m);
+  writeBrickCache(p, s, keyFor(300), (scratch / "c").string() + "/");
+  const auto opened = BrickCache::open((scratch / "c").string(), keyFor(300), "");
+  ASSERT_TRUE(opened.cache) << opened.whyNot;
+  EXPECT_EQ(std::isnan(opened.cache->summary().ranges[0].lo), std::isnan(s.ranges[0].lo));
+  EXPECT_EQ(opened.cache->summary().ranges[1].hi, std::numeric_limits<float>::infinity());
+}
+
+TEST(BrickCache, ACacheWrittenForOneArrayServesOnlyThatName) {
+  const fs::path scratch = test::scratchDirFor("bricks");
+  auto m = std::make_shared<const TetMesh>(test::turnedGrid(5));
+  CacheKey k = keyFor(300);
+  k.array = m->arrays[0].name;
+  writeBrickCache(partitionMesh(m, makeBudget({300, std::nullopt})), summarize(*m), k, (scratch / "c").string());
+  EXPECT_TRUE(BrickCache::open((scratch / "c").string(), k, m->arrays[0].name).cache);
+  CacheKey plain = k;
+  plain.array = "";
+  EXPECT_EQ(BrickCache::open((scratch / "c").string(), plain, "").whyNot,
+            "stale: it was written for --array " + m->arrays[0].name + ", and no --array asks for the file's first");
 }
 
 TEST(BrickCache, AnotherVersionIsStale) {

@@ -48,7 +48,7 @@ rm -rf "$cache"
 (trap '' XFSZ; ulimit -f 64; exec "$ptvr" convert "$mesh" --bricks "$cache" --gpu-memory 120K) >"$dir/last.log" 2>&1
 rc=$?
 if ((rc == 0)); then echo "FAIL: convert under a 64 KiB file limit succeeded"; fail=1; fi
-expect_log "the write's error" "brick cache: cannot write .*mesh.bricks.partial-[0-9]+/bricks.bin: File too large"
+expect_log "the write's error" "brick cache: cannot write .*mesh.bricks.partial-[^/]+-[0-9]+/bricks.bin: File too large"
 left=$(find "$dir" -maxdepth 1 -name 'mesh.bricks*')
 if [[ -n "$left" ]]; then echo "FAIL: a failed write left $left"; fail=1; fi
 # Killed mid-write (SIGXFSZ's default): what it left is not trusted, and goes.

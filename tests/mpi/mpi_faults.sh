@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Faults under mpirun (issue #19): every fault ends every rank, with an error, in under
 # 30 s, and writes no image. A mesh no rank can read: the first rank's error, named. A
-# rank killed mid-render (SIGKILL, as the OOM killer does): mpirun ends the others.
+# command other than render: refused. A rank killed mid-render (SIGKILL, as the OOM
+# killer does): mpirun ends the others.
 #   mpi_faults.sh <mpirun> <ptvr> <mesh> <scratch folder>
 set -u
 mpirun="$1" ptvr="$2" mesh="$3" dir="$4"
@@ -18,6 +19,12 @@ grep -q "ptvr: error: rank 0: readMesh: .*missing.vtu" "$dir/missing.log" ||
   { echo "FAIL: the error does not name the rank and the file:"; cat "$dir/missing.log"; fail=1; }
 (( $(grep -c "ptvr: error:" "$dir/missing.log") == 1 )) || { echo "FAIL: more than rank 0 printed the error"; fail=1; }
 ((SECONDS - start < 30)) || { echo "FAIL: a missing mesh took $((SECONDS - start)) s"; fail=1; }
+
+# Only render runs as many ranks.
+timeout 60 "${run[@]}" -np 2 "$ptvr" convert "$mesh" --bricks "$dir/never.bricks" --brick-cells 1000 >"$dir/convert.log" 2>&1 &&
+  { echo "FAIL: convert ran under mpirun"; fail=1; }
+grep -q "under mpirun only \`ptvr render\` runs" "$dir/convert.log" || { echo "FAIL: no refusal:"; cat "$dir/convert.log"; fail=1; }
+[ -e "$dir/never.bricks" ] && { echo "FAIL: a cache was written"; fail=1; }
 
 # A long render (the reference at 2048²), one rank killed after a second.
 start=$SECONDS
