@@ -7,6 +7,7 @@
 #include <future>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <unistd.h>
@@ -18,6 +19,9 @@
 #include "io/Series.h"
 #include "play/Player.h"
 #include "play/RangeScan.h"
+#ifdef PTVR_WITH_MPI
+#include "mpi/RankRenderer.h"
+#endif
 
 namespace ptvr::cli {
 
@@ -164,7 +168,14 @@ Run addPlayCommand(CLI::App& app) {
                   "playback rate with the rate of rendering one static step (0: do not)")
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group(g);
 
-  return [cmd, view, opt]() -> int {
+  auto composite = std::make_shared<std::string>("auto");
+#ifdef PTVR_WITH_MPI
+  cmd->add_option("--composite", *composite,
+                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding")
+      ->capture_default_str()
+      ->group("MPI");
+#endif
+  return [cmd, view, opt, composite]() -> int {
     if (!*cmd) return -1;
     if (view->mesh.timeStep != 0)
       throw Error("--time-step: ptvr play plays the steps of the series; select them with --range");
@@ -209,7 +220,21 @@ Run addPlayCommand(CLI::App& app) {
     if (!view->rendererChoice.empty())
       std::cerr << "ptvr play: renderer " << view->renderer << " (--renderer auto: " << view->rendererChoice << ")\n";
     RendererOptions ro = scene::makeRendererOptions(*view);
-    auto renderer = RendererRegistry::instance().create(view->renderer, ro);
+    std::unique_ptr<Renderer> renderer;
+    bool rank0 = true;
+#ifdef PTVR_WITH_MPI
+    // Under mpirun every rank plays the same steps: each draws its bricks of each step,
+    // IceT composites, rank 0 writes the frames (mpi/RankRenderer.h).
+    if (const mpi::MpiSession* session = mpi::MpiSession::current()) {
+      const bricks::BudgetOptions budget = ro.bricks;
+      // The bricks come with the scene; a budget only makes the registry wrap the renderer.
+      if (!ro.bricks.given()) ro.bricks.brickCells = std::numeric_limits<std::size_t>::max();
+      renderer = std::make_unique<mpi::RankRenderer>(*session, RendererRegistry::instance().create(view->renderer, ro),
+                                                     budget, *composite);
+      rank0 = session->rank() == 0;
+    }
+#endif
+    if (!renderer) renderer = RendererRegistry::instance().create(view->renderer, ro);
 
     PlayerConfig config;
     config.prefetch = opt->prefetch;
@@ -228,12 +253,13 @@ Run addPlayCommand(CLI::App& app) {
     Player player(series, *renderer, scene, config);
 
     const std::string out = opt->output;
-    FrameSink sink = [&pattern, out, background](const FrameRecord& f, const ImageRGBA& image) {
-      writeImage(image, pattern ? pattern->format((long long)f.step) : out, background);
+    FrameSink sink = [&pattern, out, background, rank0](const FrameRecord& f, const ImageRGBA& image) {
+      if (rank0) writeImage(image, pattern ? pattern->format((long long)f.step) : out, background);
     };
     std::size_t done = 0;
     FrameObserver observer = [&](const FrameRecord& f) {
       ++done;
+      if (!rank0) return;
       if (!f.error.empty())
         std::cerr << (tty ? "\n" : "") << "ptvr play: step " << f.step << " "
                   << (config.onError == OnError::Stop ? "stopped the playback" : "skipped") << ": " << f.error
@@ -242,6 +268,10 @@ Run addPlayCommand(CLI::App& app) {
       if (tty) std::cerr << "ptvr play: frame " << done << "/" << steps.size() << "\r" << std::flush;
     };
     const PlayReport report = player.play(steps, sink, observer);
+    if (!rank0) {
+      if (view->stats && opt->staticFrames > 0 && report.rendered() > 0) (void)player.staticFrameSeconds(opt->staticFrames);
+      return report.stopped ? 1 : 0;
+    }
     if (tty) std::cerr << "\n";
     for (const auto& f : report.frames)
       if (f.rendered && !f.written)

@@ -12,36 +12,11 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "mpi/RankRegions.h"
+#include "mpi/Together.h"
 #include "scene/BrickCacheBuild.h"
 #include "scene/FrameRenderer.h"
 
 namespace ptvr::mpi {
-
-namespace {
-
-// Runs `step` on every rank; when it throws on any, every rank throws the first error.
-template <class F>
-void together(const MpiSession& mpi, F&& step) {
-  std::string error;
-  try {
-    step();
-  } catch (const std::exception& e) {
-    error = *e.what() ? e.what() : "an error without a message";
-  } catch (...) {
-    error = "an unknown exception";
-  }
-  if (const std::string first = mpi.agreeOnError(error); !first.empty()) throw Error(first);
-}
-
-// Without a budget, bricks of a quarter of each rank's share, so that the k-d subtrees
-// can be balanced between ranks.
-bricks::BudgetOptions defaultBudget(std::size_t cells, int ranks) {
-  bricks::BudgetOptions b;
-  b.brickCells = std::max<std::size_t>(1, (cells + 4 * std::size_t(ranks) - 1) / (4 * std::size_t(ranks)));
-  return b;
-}
-
-}  // namespace
 
 DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptions& given, const std::string& cacheDir,
                                    const std::string& compositeName, bool progress) {
@@ -82,16 +57,8 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
           bricks::partitionMesh(std::move(mesh), bricks::makeBudget(budget), {progress && mpi.rank() == 0, 0}));
     });
   }
-  // Every rank must have cut the same bricks (the same tree, the same counts), or their
-  // shares and the composite order would not agree.
-  together(mpi, [&] {
-    std::string tree;
-    for (const bricks::KdNode& n : whole->nodes)
-      tree += std::to_string(n.axis) + ":" + std::string(reinterpret_cast<const char*>(&n.split), sizeof n.split) +
-              ":" + std::to_string(n.brick) + ";";
-    for (const bricks::Brick& b : whole->bricks) tree += std::to_string(b.cells) + ",";
-    mpi.requireSame("brick partition", tree);
-  });
+  // Every rank must have cut the same bricks, or their shares would not agree.
+  together(mpi, [&] { requireSamePartition(mpi, *whole); });
   const double loadSeconds = secondsSince(t0);
   const RankRegions regions = assignRanks(*whole, mpi.size());
   if (cache)  // every rank takes part (a collective); rank 0 checked them all already

@@ -3,7 +3,8 @@
 # mode (RMSE <= 1e-5) for N = 1, 2, 3, 4 and 8, with the reference renderer and raycast
 # without early termination (a rank cannot know the opacity in front of it), from a view
 # outside and from inside the mesh, from the file and from a brick cache; --stats on rank 0
-# lists the ranks and the composite; a command line that differs across ranks is refused.
+# lists the ranks and the composite; `play` of a series equals it frame by frame; a command
+# line that differs across ranks is refused.
 #   mpi_render.sh <mpirun> <ptvr> <mesh> <scratch folder>
 set -u
 mpirun="$1" ptvr="$2" mesh="$3" dir="$4"
@@ -46,6 +47,25 @@ if timeout 120 "${run[@]}" -np 3 "$ptvr" render "$mesh" --renderer reference --s
     { echo "FAIL: from the brick cache on 3 ranks"; fail=1; }
 else
   echo "FAIL: from the brick cache on 3 ranks"; cat "$dir/cache-3.log"; fail=1
+fi
+
+# A time series plays across ranks (each reads every step, the next one ahead), each
+# frame equal to the single-process one.
+series="$(dirname "$mesh")/../tests/play/data/two.pvd"
+if [[ -e "$series" ]]; then
+  "$ptvr" play "$series" --renderer raycast --max-opacity 1 --size 64,48 -o "$dir/play-single/%02d.exr" >/dev/null 2>&1
+  if timeout 120 "${run[@]}" -np 3 "$ptvr" play "$series" --renderer raycast --max-opacity 1 --size 64,48 \
+      -o "$dir/play-3/%02d.exr" >"$dir/play-3.log" 2>&1; then
+    for f in "$dir"/play-single/*.exr; do
+      "$ptvr" compare "$dir/play-3/$(basename "$f")" "$f" --rmse 1e-5 >/dev/null 2>&1 ||
+        { echo "FAIL: play on 3 ranks, $(basename "$f") differs"; fail=1; }
+    done
+    [[ $(ls "$dir/play-3" | wc -l) == 2 ]] || { echo "FAIL: play on 3 ranks wrote $(ls "$dir/play-3" | wc -l) frames"; fail=1; }
+  else
+    echo "FAIL: play on 3 ranks"; cat "$dir/play-3.log"; fail=1
+  fi
+else
+  echo "FAIL: no series at $series"; fail=1
 fi
 
 # A command line that differs across ranks (MPMD launch) is refused, naming the rank.

@@ -1,0 +1,46 @@
+#pragma once
+// A Renderer for one MPI rank (issue #19), for front ends that render frame after frame
+// (`mpirun -np N ptvr play`): every rank is given the whole mesh of the frame (each reads
+// the step itself), cuts it into the same bricks (again when the geometry or an array's
+// values change: a new time step), draws the k-d subtree it owns (mpi/RankRegions.h)
+// with the bricked renderer, and IceT composites the ranks' images in visibility order.
+// render() is a collective: every rank must call it for the same frames. Rank 0 gets the
+// image; the other ranks a transparent one of the same size. An error on any rank is
+// thrown on every rank (naming the first rank that had it).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bricks/BrickBudget.h"
+#include "mpi/IceTComposite.h"
+#include "mpi/MpiSession.h"
+#include "mpi/RankRegions.h"
+#include "render/Renderer.h"
+
+namespace ptvr::mpi {
+
+class RankRenderer : public Renderer {
+public:
+  // `inner` draws the rank's bricks: a bricked renderer (RendererOptions::bricks given).
+  // `budget` cuts each frame's mesh (given: the options'; none: a quarter of a rank's share).
+  RankRenderer(const MpiSession& mpi, std::unique_ptr<Renderer> inner, bricks::BudgetOptions budget,
+               const std::string& composite);
+  std::string name() const override { return inner_->name(); }
+  ImageRGBA render(const Scene& scene, FrameStats& stats) override;
+
+private:
+  void repartition(const TetMesh& mesh, FrameStats& stats);
+
+  const MpiSession& mpi_;
+  std::unique_ptr<Renderer> inner_;
+  bricks::BudgetOptions budget_;
+  IceTCompositor compositor_;
+  // What the partition was cut from: the mesh's identity and every array's revision.
+  std::uint64_t meshId_ = 0;
+  std::vector<std::uint64_t> revisions_;
+  std::shared_ptr<const bricks::BrickPartition> whole_, mine_;
+  RankRegions regions_;
+};
+
+}  // namespace ptvr::mpi
