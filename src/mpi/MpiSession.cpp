@@ -2,7 +2,11 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <thread>
+
+#include <omp.h>
 #include <cstring>
 
 #include "core/Error.h"
@@ -29,6 +33,18 @@ MpiSession::MpiSession(int* argc, char*** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   g_session = this;
+  // Ranks on one machine share its cores: unless OMP_NUM_THREADS says otherwise, each
+  // rank's OpenMP loops get cores / (ranks on this machine), at least one.
+  if (!std::getenv("OMP_NUM_THREADS")) {
+    MPI_Comm local;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &local);
+    int here = 1;
+    MPI_Comm_size(local, &here);
+    MPI_Comm_free(&local);
+    const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+    localThreads_ = std::max(1, cores / std::max(1, here));
+    omp_set_num_threads(localThreads_);
+  }
 }
 
 MpiSession::~MpiSession() {

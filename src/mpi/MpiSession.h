@@ -18,6 +18,9 @@ public:
   MpiSession& operator=(const MpiSession&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
+  // The OpenMP threads this rank set for itself (cores / ranks on this machine), 0 when
+  // OMP_NUM_THREADS chose.
+  int localThreads() const { return localThreads_; }
   // The session main() made; null when the process runs alone.
   static MpiSession* current();
 
@@ -32,7 +35,7 @@ public:
   std::vector<double> gather(double value) const;
 
 private:
-  int rank_ = 0, size_ = 1;
+  int rank_ = 0, size_ = 1, localThreads_ = 0;
 };
 
 }  // namespace ptvr::mpi
