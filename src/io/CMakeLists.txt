@@ -4,7 +4,7 @@ add_library(ptvr_io STATIC MeshReader.cpp MeshInfo.cpp MeshWriter.cpp InputCheck
 # CellSplit and MeshAssembly turn what the VTK-based readers read into a TetMesh.
 target_sources(ptvr_io PRIVATE MeshFormats.cpp CellSplit.cpp MeshAssembly.cpp
   VtuReader.cpp LegacyVtkReader.cpp AvsUcdReader.cpp AvsUcdBinaryReader.cpp
-  Plot3dReader.cpp Plot3dLayout.cpp ExodusReader.cpp OffReader.cpp)
+  Plot3dReader.cpp Plot3dLayout.cpp ExodusReader.cpp OffReader.cpp PvtuReader.cpp)
 target_link_libraries(ptvr_io
   PUBLIC ptvr_core
   PRIVATE ptvr_warnings

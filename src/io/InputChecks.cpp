@@ -367,6 +367,15 @@ void sanitize(TetMesh& mesh, const std::string& where) {
 
 }  // namespace
 
+std::size_t weldCoincidentVertices(TetMesh& mesh) {
+  Repairs r;
+  const std::vector<char> bad(mesh.vertexCount(), 0);
+  const std::vector<std::uint32_t> target = mergeTargets(mesh, bad, r);
+  if (r.merged == 0) return 0;
+  keepOnly(mesh, drawableCells(mesh, bad, target, r), r);
+  return r.merged;
+}
+
 void setWorldPositionsKeepingNonFinite(TetMesh& mesh, std::vector<glm::dvec3> world) {
   auto finite = [](const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
   const auto good = std::find_if(world.begin(), world.end(), finite);

@@ -48,6 +48,12 @@ void setWorldPositionsKeepingNonFinite(TetMesh& mesh, std::vector<glm::dvec3> wo
 // ("readMesh").
 void finishMesh(TetMesh& mesh, const ReadOptions& options, const std::string& function = "readMesh");
 
+// Merges vertices at the same position with the same value in every array into the
+// first (the copies of a boundary point that pieces of a decomposed mesh each hold),
+// drops the cells that then repeat a vertex and the vertices no cell uses; returns the
+// vertices merged. What --sanitize's step 2 does, for readers that join pieces (.pvtu).
+std::size_t weldCoincidentVertices(TetMesh& mesh);
+
 // Before reading a format without time steps: --time-step other than 0 is an Error
 // naming the file.
 void noTimeSteps(const std::string& path, const ReadOptions& options);

@@ -14,6 +14,7 @@
 #include "io/NumberFormat.h"
 #include "io/OffReader.h"
 #include "io/Plot3dReader.h"
+#include "io/PvtuReader.h"
 #include "io/VtuReader.h"
 
 namespace ptvr::io {
@@ -84,6 +85,10 @@ const std::vector<MeshFormat>& meshFormats() {
       {"vtu", {".vtu"},
        {xmlFile, "readVtu", "a VTK XML file", "not with \"<?xml\" or \"<VTKFile\""},
        checkVtuHeader, finished<readVtu>},
+      // VTK XML parallel unstructured grid: a header and its .vtu pieces, welded
+      {"pvtu", {".pvtu"},
+       {xmlFile, "readPvtu", "a VTK XML file", "not with \"<?xml\" or \"<VTKFile\""},
+       nullptr, finished<readPvtu>},
       // VTK legacy data set: unstructured or structured grids
       {"vtk", {".vtk"},
        {legacyVtkFile, "readVtk", "a VTK legacy file", "not with \"# vtk DataFile Version\""},

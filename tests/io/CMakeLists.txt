@@ -1,7 +1,7 @@
 # Mesh readers and writer: the shared real meshes, hand-made bad files, round trips.
 ptvr_add_test(ptvr_io_test LABELS cpu
   SOURCES MeshReaderTest.cpp OffReaderTest.cpp MeshWriterTest.cpp BadInputTest.cpp
-    FirstArrayTest.cpp FirstArrayExodusTest.cpp MeshFormatsTest.cpp MeshAssemblyTest.cpp
+    FirstArrayTest.cpp FirstArrayExodusTest.cpp MeshFormatsTest.cpp MeshAssemblyTest.cpp PvtuReaderTest.cpp
   LIBS ptvr_io VTK::exodusII)
 # Time series (io/Series.h): .pvd, numbered and array-glob series, topology changes, bad
 # steps; its series files (SeriesFiles.h) are the play tests' too.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Faults under mpirun (issue #19): every fault ends every rank, with an error, in under
 # 30 s, and writes no image. A mesh no rank can read: the first rank's error, named. A
-# command other than render: refused. A rank killed mid-render (SIGKILL, as the OOM
+# command other than render: refused. A .pvtu with a piece missing or truncated: the
+# first rank's error, naming the piece. A rank killed mid-render (SIGKILL, as the OOM
 # killer does): mpirun ends the others.
 #   mpi_faults.sh <mpirun> <ptvr> <mesh> <scratch folder>
 set -u
@@ -19,6 +20,21 @@ grep -q "ptvr: error: rank 0: readMesh: .*missing.vtu" "$dir/missing.log" ||
   { echo "FAIL: the error does not name the rank and the file:"; cat "$dir/missing.log"; fail=1; }
 (( $(grep -c "ptvr: error:" "$dir/missing.log") == 1 )) || { echo "FAIL: more than rank 0 printed the error"; fail=1; }
 ((SECONDS - start < 30)) || { echo "FAIL: a missing mesh took $((SECONDS - start)) s"; fail=1; }
+
+# A .pvtu with a piece missing, then one truncated: the error names the rank and the piece.
+pieces="$(dirname "$mesh")/../tests/io/data/pvtu"
+for fault in missing truncated; do
+  mkdir -p "$dir/$fault" && cp "$pieces"/* "$dir/$fault/"
+  if [ "$fault" = missing ]; then rm "$dir/$fault/post_2.vtu"; want="piece 2, .*post_2.vtu, is missing"
+  else truncate -s 20000 "$dir/$fault/post_1.vtu"; want="piece 1 cannot be read: readVtu: .*post_1.vtu"; fi
+  start=$SECONDS
+  timeout 60 "${run[@]}" -np 3 "$ptvr" render "$dir/$fault/post.pvtu" -o "$dir/never.png" >"$dir/$fault.log" 2>&1
+  rc=$?
+  ((rc != 0 && rc != 124)) || { echo "FAIL: a $fault piece: rc $rc"; fail=1; }
+  grep -q "ptvr: error: rank 0: readPvtu: .*$want" "$dir/$fault.log" ||
+    { echo "FAIL: a $fault piece: the error does not name the rank and the piece:"; cat "$dir/$fault.log"; fail=1; }
+  ((SECONDS - start < 30)) || { echo "FAIL: a $fault piece took $((SECONDS - start)) s"; fail=1; }
+done
 
 # Only render runs as many ranks.
 timeout 60 "${run[@]}" -np 2 "$ptvr" convert "$mesh" --bricks "$dir/never.bricks" --brick-cells 1000 >"$dir/convert.log" 2>&1 &&
