@@ -4,7 +4,7 @@ add_library(ptvr_mpi_regions STATIC RankRegions.cpp)
 target_include_directories(ptvr_mpi_regions PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_mpi_regions PUBLIC ptvr_bricks ptvr_core PRIVATE ptvr_warnings)
 if(PTVR_MPI)
-  add_library(ptvr_mpi STATIC MpiSession.cpp IceTComposite.cpp DistributedRender.cpp RankRenderer.cpp Together.cpp)
+  add_library(ptvr_mpi STATIC MpiSession.cpp IceTComposite.cpp DistributedRender.cpp RankRenderer.cpp Together.cpp Redistribute.cpp)
   target_include_directories(ptvr_mpi PUBLIC "${PROJECT_SOURCE_DIR}/src")
   target_link_libraries(ptvr_mpi PUBLIC ptvr_mpi_regions ptvr_scene ptvr_render ptvr_bricks ptvr_core MPI::MPI_C
     PRIVATE ptvr_warnings IceT::MPI IceT::Core OpenMP::OpenMP_CXX)

@@ -49,17 +49,20 @@ else
   echo "FAIL: from the brick cache on 3 ranks"; cat "$dir/cache-3.log"; fail=1
 fi
 
-# A .pvtu (a simulation's pieces): every rank reads and welds the pieces, then draws its
-# share; the image is the single-process image of the mesh the pieces were cut from.
+# A .pvtu (a simulation's pieces): each rank reads its share of the pieces, the cells are
+# redistributed into one k-d box per rank (clipped, MPI_Alltoallv, welded); the image is
+# the single-process image of the mesh the pieces were cut from.
 pvtu="$(dirname "$mesh")/../tests/io/data/pvtu/post.pvtu"
 "$ptvr" render "$mesh" --renderer reference --size 96,72 -o "$dir/pvtu-single.exr" >/dev/null 2>&1
-if timeout 120 "${run[@]}" -np 3 "$ptvr" render "$pvtu" --renderer reference --size 96,72 \
-    -o "$dir/pvtu-3.exr" >"$dir/pvtu-3.log" 2>&1; then
-  "$ptvr" compare "$dir/pvtu-3.exr" "$dir/pvtu-single.exr" --rmse 1e-5 >"$dir/pvtu-3-compare.log" 2>&1 ||
-    { echo "FAIL: the .pvtu on 3 ranks differs:"; cat "$dir/pvtu-3-compare.log"; fail=1; }
-else
-  echo "FAIL: the .pvtu on 3 ranks"; cat "$dir/pvtu-3.log"; fail=1
-fi
+for n in 2 3 4 8; do
+  if timeout 120 "${run[@]}" -np "$n" "$ptvr" render "$pvtu" --renderer reference --size 96,72 \
+      -o "$dir/pvtu-$n.exr" >"$dir/pvtu-$n.log" 2>&1; then
+    "$ptvr" compare "$dir/pvtu-$n.exr" "$dir/pvtu-single.exr" --rmse 1e-5 >"$dir/pvtu-$n-compare.log" 2>&1 ||
+      { echo "FAIL: the .pvtu on $n ranks differs:"; cat "$dir/pvtu-$n-compare.log"; fail=1; }
+  else
+    echo "FAIL: the .pvtu on $n ranks"; cat "$dir/pvtu-$n.log"; fail=1
+  fi
+done
 
 # A time series plays across ranks (each reads every step, the next one ahead), each
 # frame equal to the single-process one.
