@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <iomanip>
 #include <iostream>
@@ -181,8 +182,13 @@ Run addPlayCommand(CLI::App& app) {
       throw Error("--time-step: ptvr play plays the steps of the series; select them with --range");
     const bool tty = isatty(STDERR_FILENO);
 
+    bool rank0 = true;  // under mpirun only rank 0 writes frames and speaks
+#ifdef PTVR_WITH_MPI
+    if (const mpi::MpiSession* session = mpi::MpiSession::current()) rank0 = session->rank() == 0;
+#endif
     const Series series = Series::open(view->mesh.path, scene::seriesOptions(view->mesh));
-    for (const auto& n : series.notes()) std::cerr << "ptvr play: note: " << n << "\n";
+    if (rank0)
+      for (const auto& n : series.notes()) std::cerr << "ptvr play: note: " << n << "\n";
 
     const auto [lo, hi] = parseRange(opt->range, series.size());
     std::vector<std::size_t> steps;
@@ -217,11 +223,11 @@ Run addPlayCommand(CLI::App& app) {
       });
 
     scene::resolveRenderer(*view);
-    if (!view->rendererChoice.empty())
+    if (!view->rendererChoice.empty() && rank0)
       std::cerr << "ptvr play: renderer " << view->renderer << " (--renderer auto: " << view->rendererChoice << ")\n";
     RendererOptions ro = scene::makeRendererOptions(*view);
     std::unique_ptr<Renderer> renderer;
-    bool rank0 = true;
+    std::function<std::string(const std::string&)> agree;  // under mpirun: the ranks agree on each step
 #ifdef PTVR_WITH_MPI
     // Under mpirun every rank plays the same steps: each draws its bricks of each step,
     // IceT composites, rank 0 writes the frames (mpi/RankRenderer.h).
@@ -231,7 +237,7 @@ Run addPlayCommand(CLI::App& app) {
       if (!ro.bricks.given()) ro.bricks.brickCells = std::numeric_limits<std::size_t>::max();
       renderer = std::make_unique<mpi::RankRenderer>(*session, RendererRegistry::instance().create(view->renderer, ro),
                                                      budget, *composite);
-      rank0 = session->rank() == 0;
+      agree = [session](const std::string& error) { return session->agreeOnError(error); };
     }
 #endif
     if (!renderer) renderer = RendererRegistry::instance().create(view->renderer, ro);
@@ -240,6 +246,7 @@ Run addPlayCommand(CLI::App& app) {
     config.prefetch = opt->prefetch;
     config.onError = opt->onError == "stop" ? OnError::Stop : OnError::Skip;
     config.writerThread = opt->writer == "on";
+    config.agreeOnStep = agree;
     if (scan.valid())
       config.beforeFirstFrame = [&scan](Scene& s) {
         const RangeScan r = scan.get();

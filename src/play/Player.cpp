@@ -189,6 +189,14 @@ PlayReport Player::play(const std::vector<std::size_t>& steps, const FrameSink& 
       std::optional<PrefetchItem> item = prefetcher.next();
       rec.t.ioWait = secondsSince(w0);
       rec.t.decode = item->decodeSeconds;
+      if (config_.agreeOnStep) {
+        std::string mine = item->data ? std::string() : item->error;
+        if (mine.empty() && writer.failed()) mine = "a frame could not be written";
+        if (std::string agreed = config_.agreeOnStep(mine); !agreed.empty()) {
+          item->data.reset();
+          item->error = std::move(agreed);
+        }
+      }
       if (item->data) {
         try {
           const auto u0 = Clock::now();
@@ -220,7 +228,9 @@ PlayReport Player::play(const std::vector<std::size_t>& steps, const FrameSink& 
         report.frames[i] = rec;
       }
       if (observer) observer(rec);
-      if ((!rec.error.empty() || writer.failed()) && config_.onError == OnError::Stop) {
+      // Together with others, a writer's failure counts once agreed (at the next step).
+      const bool failed = !rec.error.empty() || (!config_.agreeOnStep && writer.failed());
+      if (failed && config_.onError == OnError::Stop) {
         report.stopped = true;
         played = i + 1;
         break;

@@ -38,6 +38,12 @@ struct PlayerConfig {
   // Called once, after the reader has started and before the first frame is rendered,
   // with the scene to edit (e.g. to wait for a background range scan and set the TF).
   std::function<void(Scene&)> beforeFirstFrame;
+  // Processes that play the same steps together (MPI ranks, mpi/RankRenderer.h) must
+  // render and skip the same steps: when set, it is called for every step, after the step
+  // is read, with this process's reason not to play it ("" when it loaded, or that a frame
+  // could not be written) and returns the reason they agree on ("" : play it). The step
+  // is then skipped (or the playback stopped) on every process alike.
+  std::function<std::string(const std::string& error)> agreeOnStep;
 };
 
 struct FrameTimes {

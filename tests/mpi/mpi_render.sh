@@ -79,6 +79,13 @@ if [[ -e "$series" ]]; then
   else
     echo "FAIL: play on 3 ranks"; cat "$dir/play-3.log"; fail=1
   fi
+  # A step no rank can read is skipped on all of them (they agree on every step).
+  mesh_abs=$(cd "$(dirname "$mesh")" && pwd)/$(basename "$mesh")
+  printf '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n    <DataSet timestep="0" file="%s"/>\n    <DataSet timestep="1" file="%s"/>\n    <DataSet timestep="2" file="%s"/>\n  </Collection>\n</VTKFile>\n' \
+    "$mesh_abs" "$dir/missing.vtk" "$mesh_abs" >"$dir/gap.pvd"
+  timeout 120 "${run[@]}" -np 3 "$ptvr" play "$dir/gap.pvd" --size 32,24 -o "$dir/play-gap/%02d.png" \
+    >"$dir/play-gap.log" 2>&1
+  grep -q "wrote 2 of 3 frames" "$dir/play-gap.log" || { echo "FAIL: play with a missing step on 3 ranks:"; cat "$dir/play-gap.log"; fail=1; }
 else
   echo "FAIL: no series at $series"; fail=1
 fi

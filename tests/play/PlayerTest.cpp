@@ -165,6 +165,37 @@ TEST(Player, StopOnErrorKeepsTheFramesBefore) {
   EXPECT_FALSE(r.frames[2].error.empty());
 }
 
+// Players that play together (MPI ranks) skip a step another of them could not read, and
+// stop there together with --on-error stop: agreeOnStep stands in for the other ranks.
+TEST(Player, AStepAnotherPlayerCouldNotReadIsSkippedHereToo) {
+  const auto dir = scratchDir();
+  writeSeries(dir, 4);
+  const Series series = Series::open((dir / "series.pvd").string(), wave());
+  auto renderer = makeRenderer();
+  for (const OnError onError : {OnError::Skip, OnError::Stop}) {
+    PlayerConfig config;
+    config.onError = onError;
+    std::size_t asked = 0;
+    config.agreeOnStep = [&asked](const std::string& mine) {
+      EXPECT_EQ(mine, "") << "every step loads here";
+      return asked++ == 1 ? std::string("rank 3: readMesh: step_1.vtu: no such file") : std::string();
+    };
+    Player player(series, *renderer, test::testScene(series.base(), 0), config);
+    Frames frames;
+    const PlayReport r = player.play(allSteps(series), frames.sink());
+    EXPECT_EQ(r.frames[1].error, "rank 3: readMesh: step_1.vtu: no such file");
+    EXPECT_FALSE(r.frames[1].rendered);
+    if (onError == OnError::Skip) {
+      EXPECT_EQ(r.written(), 3u);
+      EXPECT_EQ(asked, 4u);
+    } else {
+      EXPECT_TRUE(r.stopped);
+      EXPECT_EQ(r.written(), 1u);
+      EXPECT_EQ(asked, 2u);
+    }
+  }
+}
+
 TEST(Player, AFrameThatCannotBeWrittenIsReported) {
   const auto dir = scratchDir();
   writeSeries(dir, 3);
