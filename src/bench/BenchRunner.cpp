@@ -67,7 +67,8 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
   r.params = mode.options.params;
   r.isReference = false;
   try {
-    auto renderer = RendererRegistry::instance().create(mode.renderer, mode.options);
+    auto renderer = config.makeRenderer ? config.makeRenderer(mode.renderer, mode.options)
+                                        : RendererRegistry::instance().create(mode.renderer, mode.options);
     const int frames = std::max(1, config.frames);
     std::vector<double> totals;
     std::map<std::string, std::vector<double>> phaseTimes;
@@ -107,7 +108,8 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
       r.error = compareImages(last, reference);
       r.hasError = true;
     }
-    if (!imageDir.empty()) writeImage(last, (fs::path(imageDir) / (fileName(mode.name) + ".png")).string());
+    if (!imageDir.empty() && config.writesFiles)
+      writeImage(last, (fs::path(imageDir) / (fileName(mode.name) + ".png")).string());
   } catch (const std::exception& e) {
     r.status = e.what();
   }
@@ -390,6 +392,11 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       progress << "bench: warning: " << tag << " skipped: no selected mode matches its modes '"
                << bs.modes << "'\n";
       report.skipped.push_back(bs.name + ": no selected mode matches '" + bs.modes + "'");
+      continue;
+    }
+    if (bs.isPlayback() && config.distributed) {
+      progress << "bench: warning: " << tag << " skipped: a playback scene under mpirun (not yet distributed)\n";
+      report.skipped.push_back(bs.name + ": a playback scene under mpirun");
       continue;
     }
     if (bs.isPlayback()) {

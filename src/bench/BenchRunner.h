@@ -5,6 +5,8 @@
 #include <iosfwd>
 #include <map>
 #include <optional>
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +26,12 @@ struct BenchConfig {
   // Times only (`--timing-only`, tools/gpu-bench.sh): no reference is rendered or read,
   // so no error and no violation count; for meshes whose CPU reference would take hours.
   bool timingOnly = false;
+  // Makes each mode's renderer (null: the registry). `mpirun -np N ptvr bench` gives one
+  // that draws the mode across the ranks (mpi/RankRenderer.h): every rank then runs the
+  // same modes in the same order, and playback scenes are skipped (not yet distributed).
+  std::function<std::unique_ptr<Renderer>(const std::string& renderer, const RendererOptions&)> makeRenderer;
+  bool distributed = false;
+  bool writesFiles = true;  // false on MPI ranks other than 0: no images, no cache
 };
 
 struct PhaseSummary {

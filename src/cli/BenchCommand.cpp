@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "bench/BenchRunner.h"
 #include "cli/Options.h"
@@ -15,6 +16,9 @@
 #include "bench/SceneFile.h"
 #include "cli/Commands.h"
 #include "core/Error.h"
+#ifdef PTVR_WITH_MPI
+#include "mpi/RankRenderer.h"
+#endif
 
 namespace ptvr::cli {
 
@@ -29,6 +33,7 @@ struct BenchOptions {
   std::string backend = "egl";
   int threads = 0;
   bool saveImages = false, listModes = false, noPlot = false, timingOnly = false;
+  std::shared_ptr<std::string> composite = std::make_shared<std::string>("auto");  // under mpirun
   bricks::BudgetOptions bricks;  // every mode, unless a scene sizes its own
 };
 
@@ -111,6 +116,13 @@ Run addBenchCommand(CLI::App& app) {
   cmd->add_flag("--list-modes", o->listModes, "List the modes and scenes, then exit");
   cmd->add_flag("--no-plot", o->noPlot, "Do not run tools/plot_bench.py");
   addBrickOptions(*cmd, o->bricks);
+#ifdef PTVR_WITH_MPI
+  cmd->add_option("--composite", *o->composite,
+                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding "
+                  "(every mode drawn across the ranks; rank 0 renders the references and writes)")
+      ->capture_default_str()
+      ->group("MPI");
+#endif
   return [cmd, o]() -> int {
     if (!*cmd) return -1;
     RendererOptions base;
@@ -142,7 +154,28 @@ Run addBenchCommand(CLI::App& app) {
     config.referenceOptions.threads = o->threads;
     config.saveImages = o->saveImages;
     config.timingOnly = o->timingOnly;
-    bench::BenchReport report = bench::runBench(scenes, modes, config, std::cout, std::cerr);
+    bool rank0 = true;
+#ifdef PTVR_WITH_MPI
+    // Under mpirun every rank runs every mode across the ranks; rank 0 alone renders the
+    // references, writes and prints.
+    if (const mpi::MpiSession* session = mpi::MpiSession::current()) {
+      const std::string composite = *o->composite;
+      config.makeRenderer = [session, composite](const std::string& name, const RendererOptions& ro) {
+        return mpi::makeRankRenderer(*session, name, ro, composite);
+      };
+      config.distributed = true;
+      rank0 = session->rank() == 0;
+      if (!rank0) {
+        config.timingOnly = true;
+        config.saveImages = false;
+        config.writesFiles = false;
+      }
+    }
+#endif
+    std::ostringstream quiet;
+    bench::BenchReport report = bench::runBench(scenes, modes, config, rank0 ? static_cast<std::ostream&>(std::cout) : quiet,
+                                                rank0 ? static_cast<std::ostream&>(std::cerr) : quiet);
+    if (!rank0) return 0;
     report.command = commandLine(*o);
     const auto dir = std::filesystem::path(o->outDir);
     const std::string csv = (dir / "results.csv").string(), json = (dir / "results.json").string();

@@ -232,11 +232,7 @@ Run addPlayCommand(CLI::App& app) {
     // Under mpirun every rank plays the same steps: each draws its bricks of each step,
     // IceT composites, rank 0 writes the frames (mpi/RankRenderer.h).
     if (const mpi::MpiSession* session = mpi::MpiSession::current()) {
-      const bricks::BudgetOptions budget = ro.bricks;
-      // The bricks come with the scene; a budget only makes the registry wrap the renderer.
-      if (!ro.bricks.given()) ro.bricks.brickCells = std::numeric_limits<std::size_t>::max();
-      renderer = std::make_unique<mpi::RankRenderer>(*session, RendererRegistry::instance().create(view->renderer, ro),
-                                                     budget, *composite);
+      renderer = mpi::makeRankRenderer(*session, view->renderer, ro, *composite);
       agree = [session](const std::string& error) { return session->agreeOnError(error); };
     }
 #endif

@@ -64,10 +64,11 @@ int main(int argc, char** argv) {
     return 1;
   }
 #ifdef PTVR_WITH_MPI
-  // Only render and play run as many ranks; anything else would run N times over the same files.
-  if (mpi && mpi->size() > 1 && !app.got_subcommand("render") && !app.got_subcommand("play")) {
+  // Only render, play and bench run as many ranks; anything else would run N times over the same files.
+  if (mpi && mpi->size() > 1 && !app.got_subcommand("render") && !app.got_subcommand("play") &&
+      !app.got_subcommand("bench")) {
     if (mpi->rank() == 0)
-      std::cerr << "ptvr: error: under mpirun only `ptvr render` and `ptvr play` run (sort-last over the ranks); run "
+      std::cerr << "ptvr: error: under mpirun only `ptvr render`, `ptvr play` and `ptvr bench` run (sort-last over the ranks); run "
                 << app.get_subcommands().front()->get_name() << " as one process\n";
     return 1;
   }

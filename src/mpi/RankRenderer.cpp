@@ -1,5 +1,7 @@
 #include "mpi/RankRenderer.h"
 
+#include <limits>
+
 #include "bricks/BrickPartition.h"
 #include "core/Clock.h"
 #include "core/Error.h"
@@ -52,6 +54,15 @@ ImageRGBA RankRenderer::render(const Scene& scene, FrameStats& stats) {
   stats.addPhase("composite", composite.seconds);
   if (mpi_.rank() != 0) return ImageRGBA(scene.width, scene.height);
   return out;
+}
+
+std::unique_ptr<Renderer> makeRankRenderer(const MpiSession& mpi, const std::string& name, RendererOptions options,
+                                           const std::string& composite) {
+  const bricks::BudgetOptions budget = options.bricks;
+  // The registry wraps a renderer in bricks only when a budget is given: the bricks come
+  // with the scene here, so any budget will do.
+  if (!options.bricks.given()) options.bricks.brickCells = std::numeric_limits<std::size_t>::max();
+  return std::make_unique<RankRenderer>(mpi, RendererRegistry::instance().create(name, options), budget, composite);
 }
 
 }  // namespace ptvr::mpi

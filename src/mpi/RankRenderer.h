@@ -43,4 +43,10 @@ private:
   RankRegions regions_;
 };
 
+// The renderer `name` with `options`, drawn across the ranks: a RankRenderer around the
+// bricked renderer (the bricks come with each frame's scene; `options.bricks`, when given,
+// cuts each frame's mesh). What `play` and `bench` make under mpirun.
+std::unique_ptr<Renderer> makeRankRenderer(const MpiSession& mpi, const std::string& name, RendererOptions options,
+                                           const std::string& composite);
+
 }  // namespace ptvr::mpi

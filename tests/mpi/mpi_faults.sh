@@ -39,7 +39,7 @@ done
 # Only render runs as many ranks.
 timeout 60 "${run[@]}" -np 2 "$ptvr" convert "$mesh" --bricks "$dir/never.bricks" --brick-cells 1000 >"$dir/convert.log" 2>&1 &&
   { echo "FAIL: convert ran under mpirun"; fail=1; }
-grep -q "under mpirun only \`ptvr render\` and \`ptvr play\` run" "$dir/convert.log" || { echo "FAIL: no refusal:"; cat "$dir/convert.log"; fail=1; }
+grep -q "under mpirun only \`ptvr render\`, \`ptvr play\` and \`ptvr bench\` run" "$dir/convert.log" || { echo "FAIL: no refusal:"; cat "$dir/convert.log"; fail=1; }
 [ -e "$dir/never.bricks" ] && { echo "FAIL: a cache was written"; fail=1; }
 
 # A long render (the reference at 2048²), one rank killed after a second.

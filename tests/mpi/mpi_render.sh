@@ -3,8 +3,8 @@
 # mode (RMSE <= 1e-5) for N = 1, 2, 3, 4 and 8, with the reference renderer and raycast
 # without early termination (a rank cannot know the opacity in front of it), from a view
 # outside and from inside the mesh, from the file and from a brick cache; --stats on rank 0
-# lists the ranks and the composite; `play` of a series equals it frame by frame; a command
-# line that differs across ranks is refused.
+# lists the ranks and the composite; `play` of a series equals it frame by frame; `bench`
+# runs its modes across the ranks; a command line that differs across ranks is refused.
 #   mpi_render.sh <mpirun> <ptvr> <mesh> <scratch folder>
 set -u
 mpirun="$1" ptvr="$2" mesh="$3" dir="$4"
@@ -88,6 +88,22 @@ if [[ -e "$series" ]]; then
   grep -q "wrote 2 of 3 frames" "$dir/play-gap.log" || { echo "FAIL: play with a missing step on 3 ranks:"; cat "$dir/play-gap.log"; fail=1; }
 else
   echo "FAIL: no series at $series"; fail=1
+fi
+
+# bench across 3 ranks: every mode drawn by all, rank 0 renders the reference and writes
+# results.csv (the mode's row ok, its RMSE against the reference within the bar).
+printf '[{"name": "post", "mesh": "%s", "size": [64, 48]}]\n' "$(cd "$(dirname "$mesh")" && pwd)/$(basename "$mesh")" \
+  >"$dir/bench.json"
+if timeout 180 "${run[@]}" -np 3 "$ptvr" bench "$dir/bench.json" --modes default --frames 2 --no-plot \
+    -o "$dir/bench-3" >"$dir/bench-3.log" 2>&1; then
+  python3 - "$dir/bench-3/results.csv" <<'PY' || { echo "FAIL: bench on 3 ranks:"; cat "$dir/bench-3.log"; fail=1; }
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["is_reference"] == "0"]
+assert rows and all(r["status"] == "ok" for r in rows), rows
+assert all(float(r["rmse"]) <= 0.002 for r in rows), [r["rmse"] for r in rows]
+PY
+else
+  echo "FAIL: bench on 3 ranks"; cat "$dir/bench-3.log"; fail=1
 fi
 
 # A command line that differs across ranks (MPMD launch) is refused, naming the rank.
