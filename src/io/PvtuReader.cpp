@@ -54,19 +54,7 @@ TetMesh readPvtu(const std::string& path, const ReadOptions& options) {
   reader->UpdateInformation();
   capture.check("readPvtu", path);
   std::vector<std::string> available;
-  vtkDataArraySelection* sel = reader->GetPointDataArraySelection();
-  for (int i = 0; i < sel->GetNumberOfArrays(); ++i) available.push_back(sel->GetArrayName(i));
-  if (!options.arrays.empty()) {
-    sel->DisableAllArrays();
-    for (const auto& a : options.arrays) sel->EnableArray(a.c_str());
-  } else if (firstArrayOnly(options)) {
-    for (const auto& name : available)
-      if (!bookkeepingArray(name)) {
-        sel->DisableAllArrays();
-        sel->EnableArray(name.c_str());
-        break;
-      }
-  }
+  (void)selectPointArrays(reader->GetPointDataArraySelection(), options, available);
   reader->GetCellDataArraySelection()->DisableAllArrays();
   reader->UpdatePiece(0, 1, 0);  // every piece, in one output
   try {
@@ -105,11 +93,8 @@ TetMesh readPiecesInOrder(const std::vector<std::string>& files, const ReadOptio
     reader->SetFileName(file.c_str());
     reader->UpdateInformation();
     capture.check("readPvtu", file);
-    if (!options.arrays.empty()) {
-      vtkDataArraySelection* sel = reader->GetPointDataArraySelection();
-      sel->DisableAllArrays();
-      for (const auto& a : options.arrays) sel->EnableArray(a.c_str());
-    }
+    std::vector<std::string> available;
+    (void)selectPointArrays(reader->GetPointDataArraySelection(), options, available);
     reader->GetCellDataArraySelection()->DisableAllArrays();
     reader->Update();
     capture.check("readPvtu", file);

@@ -18,16 +18,9 @@
 
 namespace ptvr::io {
 
-TetMesh readVtuWithVtk(const std::string& path, const ReadOptions& options) {
-  noTimeSteps(path, options);
-  VtkCapture capture;
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  capture.watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->UpdateInformation();
-  capture.check("readVtu", path);
-  std::vector<std::string> available;
-  vtkDataArraySelection* sel = reader->GetPointDataArraySelection();
+std::string selectPointArrays(vtkDataArraySelection* sel, const ReadOptions& options,
+                              std::vector<std::string>& available) {
+  available.clear();
   for (int i = 0; i < sel->GetNumberOfArrays(); ++i) available.push_back(sel->GetArrayName(i));
   if (!options.arrays.empty()) {
     sel->DisableAllArrays();
@@ -39,19 +32,30 @@ TetMesh readVtuWithVtk(const std::string& path, const ReadOptions& options) {
     }
   }
   // firstArrayOnly: only the first name that is no bookkeeping; the reader then never
-  // decodes the others. Should it yield nothing numeric (a string array), read them all
-  // and let convertArrays take the first that does, as a full read would.
-  std::string first;
+  // decodes the others.
   if (firstArrayOnly(options))
     for (const auto& name : available)
       if (!bookkeepingArray(name)) {
-        first = name;
-        break;
+        sel->DisableAllArrays();
+        sel->EnableArray(name.c_str());
+        return name;
       }
-  if (!first.empty()) {
-    sel->DisableAllArrays();
-    sel->EnableArray(first.c_str());
-  }
+  return "";
+}
+
+TetMesh readVtuWithVtk(const std::string& path, const ReadOptions& options) {
+  noTimeSteps(path, options);
+  VtkCapture capture;
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  capture.watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  capture.check("readVtu", path);
+  std::vector<std::string> available;
+  vtkDataArraySelection* sel = reader->GetPointDataArraySelection();
+  // firstArrayOnly: should the first array yield nothing numeric (a string array), read
+  // them all below and let convertArrays take the first that does, as a full read would.
+  const std::string first = selectPointArrays(sel, options, available);
   reader->GetCellDataArraySelection()->DisableAllArrays();
   reader->Update();
   capture.check("readVtu", path);

@@ -7,11 +7,21 @@
 // first array is decoded (VTK's array selection). Internal to ptvr_io: the "vtu" row of
 // io/MeshFormats.cpp.
 #include <string>
+#include <vector>
 
 #include "core/TetMesh.h"
 #include "io/MeshReader.h"
 
+class vtkDataArraySelection;
+
 namespace ptvr::io {
+
+// The point arrays a VTK XML reader (.vtu, .pvtu and its pieces) decodes, as `options`
+// ask: the named ones (a component name such as "V_X" also enables its vector "V"), or
+// with firstArrayOnly the first that is not bookkeeping (its name is returned; "" when
+// every array stays enabled). `available` gets the file's array names, before selection.
+std::string selectPointArrays(vtkDataArraySelection* selection, const ReadOptions& options,
+                              std::vector<std::string>& available);
 
 // Reads the file, without finishMesh() (readMesh runs it): ptvr's decoder, else VTK's.
 TetMesh readVtu(const std::string& path, const ReadOptions& options);
