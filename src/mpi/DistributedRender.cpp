@@ -79,10 +79,7 @@ Share shareOfPartition(const MpiSession& mpi, const scene::ViewOptions& view, co
   share.mine = subPartition(*whole, *regions, mpi.rank());
   share.cells = regions->cells[std::size_t(mpi.rank())];
   // The order needs only the tree: the bricks' meshes (of the other ranks) go.
-  auto tree = std::make_shared<bricks::BrickPartition>();
-  tree->nodes = whole->nodes;
-  tree->origin = whole->origin;
-  for (const bricks::Brick& b : whole->bricks) tree->bricks.push_back({nullptr, b.lo, b.hi, b.cells, b.vertices});
+  std::shared_ptr<const bricks::BrickPartition> tree = treeOf(*whole);
   share.order = [tree, regions](const Camera& c) { return rankOrder(*tree, *regions, c); };
   return share;
 }

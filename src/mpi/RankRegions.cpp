@@ -129,4 +129,13 @@ std::shared_ptr<const bricks::BrickPartition> subPartition(const bricks::BrickPa
   return sub;
 }
 
+std::shared_ptr<const bricks::BrickPartition> treeOf(const bricks::BrickPartition& p) {
+  auto tree = std::make_shared<bricks::BrickPartition>();
+  tree->nodes = p.nodes;
+  tree->origin = p.origin;
+  tree->stats = p.stats;
+  for (const bricks::Brick& b : p.bricks) tree->bricks.push_back({nullptr, b.lo, b.hi, b.cells, b.vertices});
+  return tree;
+}
+
 }  // namespace ptvr::mpi

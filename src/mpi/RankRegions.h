@@ -31,4 +31,9 @@ std::vector<int> rankOrder(const bricks::BrickPartition& partition, const RankRe
 std::shared_ptr<const bricks::BrickPartition> subPartition(const bricks::BrickPartition& partition,
                                                            const RankRegions& regions, int rank);
 
+// The partition's k-d tree and boxes without the bricks' meshes (nor its store): what
+// rankOrder and requireSamePartition need, kept once a rank has its own share, so that the
+// other ranks' bricks are not held.
+std::shared_ptr<const bricks::BrickPartition> treeOf(const bricks::BrickPartition& partition);
+
 }  // namespace ptvr::mpi

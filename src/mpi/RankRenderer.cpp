@@ -26,6 +26,7 @@ void RankRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
   whole_ = std::make_shared<const bricks::BrickPartition>(bricks::partitionMesh(shared, bricks::makeBudget(budget)));
   regions_ = assignRanks(*whole_, mpi_.size());
   mine_ = subPartition(*whole_, regions_, mpi_.rank());
+  whole_ = treeOf(*whole_);  // the other ranks' bricks go; the tree stays for the order
   meshId_ = mesh.id();
   revisions_ = std::move(revisions);
   stats.addPhase("bricks", secondsSince(t0));

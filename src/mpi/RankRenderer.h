@@ -39,7 +39,8 @@ private:
   // What the partition was cut from: the mesh's identity and every array's revision.
   std::uint64_t meshId_ = 0;
   std::vector<std::uint64_t> revisions_;
-  std::shared_ptr<const bricks::BrickPartition> whole_, mine_;
+  std::shared_ptr<const bricks::BrickPartition> whole_;  // the tree over every rank's bricks (no meshes)
+  std::shared_ptr<const bricks::BrickPartition> mine_;
   RankRegions regions_;
 };
 
