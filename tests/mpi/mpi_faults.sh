@@ -12,14 +12,22 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS
 run=("$mpirun" --oversubscribe --bind-to none)
 fail=0
 
-start=$SECONDS
-timeout 60 "${run[@]}" -np 3 "$ptvr" render "$dir/missing.vtu" -o "$dir/never.png" >"$dir/missing.log" 2>&1
-rc=$?
-((rc != 0 && rc != 124)) || { echo "FAIL: a missing mesh: rc $rc"; fail=1; }
-grep -q "ptvr: error: rank 0: readMesh: .*missing.vtu" "$dir/missing.log" ||
-  { echo "FAIL: the error does not name the rank and the file:"; cat "$dir/missing.log"; fail=1; }
+# fails_with <label> <log> <regex> <ranks> <ptvr arguments...>: the run ends with an error
+# (not by the 60 s timeout), in under 30 s, its output matching <regex>.
+fails_with() {
+  local label="$1" log="$2" want="$3" np="$4"
+  shift 4
+  local start=$SECONDS
+  timeout 60 "${run[@]}" -np "$np" "$ptvr" "$@" >"$log" 2>&1
+  local rc=$?
+  ((rc != 0 && rc != 124)) || { echo "FAIL: $label: rc $rc"; fail=1; }
+  grep -Eq "$want" "$log" || { echo "FAIL: $label: no /$want/ in:"; cat "$log"; fail=1; }
+  ((SECONDS - start < 30)) || { echo "FAIL: $label took $((SECONDS - start)) s"; fail=1; }
+}
+
+fails_with "a missing mesh" "$dir/missing.log" "ptvr: error: rank 0: readMesh: .*missing.vtu" 3 \
+  render "$dir/missing.vtu" -o "$dir/never.png"
 (( $(grep -c "ptvr: error:" "$dir/missing.log") == 1 )) || { echo "FAIL: more than rank 0 printed the error"; fail=1; }
-((SECONDS - start < 30)) || { echo "FAIL: a missing mesh took $((SECONDS - start)) s"; fail=1; }
 
 # A .pvtu with a piece missing, then one truncated: the error names the rank and the piece.
 pieces="$(dirname "$mesh")/../tests/io/data/pvtu"
@@ -27,13 +35,8 @@ for fault in missing truncated; do
   mkdir -p "$dir/$fault" && cp "$pieces"/* "$dir/$fault/"
   if [ "$fault" = missing ]; then rm "$dir/$fault/post_2.vtu"; want="piece 2, .*post_2.vtu, is missing"
   else truncate -s 20000 "$dir/$fault/post_1.vtu"; want="post_1.vtu"; fi
-  start=$SECONDS
-  timeout 60 "${run[@]}" -np 3 "$ptvr" render "$dir/$fault/post.pvtu" -o "$dir/never.png" >"$dir/$fault.log" 2>&1
-  rc=$?
-  ((rc != 0 && rc != 124)) || { echo "FAIL: a $fault piece: rc $rc"; fail=1; }
-  grep -Eq "ptvr: error: rank [0-9]+: readPvtu: .*$want" "$dir/$fault.log" ||
-    { echo "FAIL: a $fault piece: the error does not name the rank and the piece:"; cat "$dir/$fault.log"; fail=1; }
-  ((SECONDS - start < 30)) || { echo "FAIL: a $fault piece took $((SECONDS - start)) s"; fail=1; }
+  fails_with "a $fault piece" "$dir/$fault.log" "ptvr: error: rank [0-9]+: readPvtu: .*$want" 3 \
+    render "$dir/$fault/post.pvtu" -o "$dir/never.png"
 done
 
 # Only render runs as many ranks.
