@@ -6,7 +6,8 @@
 namespace ptvr::scene {
 
 Frame FrameRenderer::render(const TetMesh& mesh, const ViewOptions& view, bool progress) {
-  return render(makeScene(mesh, view), view, progress);
+  const auto t0 = Clock::now();
+  return render(makeScene(mesh, view), view, progress, t0);
 }
 
 Frame FrameRenderer::render(const bricks::BrickCache::Opened& cache, const ViewOptions& given, bool progress) {
@@ -16,15 +17,15 @@ Frame FrameRenderer::render(const bricks::BrickCache::Opened& cache, const ViewO
 
 Frame FrameRenderer::render(const MeshSummary& summary, std::shared_ptr<const bricks::BrickPartition> bricks,
                             const bricks::BudgetOptions& budget, const ViewOptions& given, bool progress) {
+  const auto t0 = Clock::now();
   ViewOptions view = given;
   if (!view.rendererOptions.bricks.given()) view.rendererOptions.bricks = budget;
   Scene scene = makeScene(summary, view);
   scene.bricks = std::move(bricks);
-  return render(std::move(scene), std::move(view), progress);
+  return render(std::move(scene), std::move(view), progress, t0);
 }
 
-Frame FrameRenderer::render(Scene scene, ViewOptions view, bool progress) {
-  const auto t0 = Clock::now();
+Frame FrameRenderer::render(Scene scene, ViewOptions view, bool progress, Clock::time_point t0) {
   resolveRenderer(view);
   Frame frame;
   frame.renderer = view.renderer;

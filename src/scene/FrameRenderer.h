@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bricks/BrickCache.h"
+#include "core/Clock.h"
 #include "core/Image.h"
 #include "core/TetMesh.h"
 #include "render/FrameStats.h"
@@ -45,7 +46,9 @@ public:
   const Renderer* renderer() const { return renderer_.get(); }
 
 private:
-  Frame render(Scene scene, ViewOptions view, bool progress);
+  // The frame of a made scene; `t0`: when the caller began (Frame::seconds counts from it,
+  // the scene included).
+  Frame render(Scene scene, ViewOptions view, bool progress, Clock::time_point t0);
   std::string name_;
   RendererOptions options_;
   std::unique_ptr<Renderer> renderer_;
