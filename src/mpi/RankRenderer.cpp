@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "bricks/BrickPartition.h"
+#include "render/BrickedRenderer.h"
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "mpi/Together.h"
@@ -14,9 +15,8 @@ RankRenderer::RankRenderer(const MpiSession& mpi, std::unique_ptr<Renderer> inne
     : mpi_(mpi), inner_(std::move(inner)), budget_(std::move(budget)), compositor_(composite) {}
 
 void RankRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
-  std::vector<std::uint64_t> revisions;
-  for (const PointArray& a : mesh.arrays) revisions.push_back(a.revision);
-  if (whole_ && mesh.id() == meshId_ && revisions == revisions_) return;
+  BrickedRenderer::Source source = BrickedRenderer::Source::of(mesh);
+  if (whole_ && source == source_) return;
   const auto t0 = Clock::now();
   whole_.reset();
   mine_.reset();
@@ -27,8 +27,7 @@ void RankRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
   regions_ = assignRanks(*whole_, mpi_.size());
   mine_ = subPartition(*whole_, regions_, mpi_.rank());
   whole_ = treeOf(*whole_);  // the other ranks' bricks go; the tree stays for the order
-  meshId_ = mesh.id();
-  revisions_ = std::move(revisions);
+  source_ = std::move(source);
   stats.addPhase("bricks", secondsSince(t0));
 }
 

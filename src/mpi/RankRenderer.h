@@ -16,6 +16,7 @@
 #include "mpi/IceTComposite.h"
 #include "mpi/MpiSession.h"
 #include "mpi/RankRegions.h"
+#include "render/BrickedRenderer.h"
 #include "render/Renderer.h"
 
 namespace ptvr::mpi {
@@ -36,9 +37,7 @@ private:
   std::unique_ptr<Renderer> inner_;
   bricks::BudgetOptions budget_;
   IceTCompositor compositor_;
-  // What the partition was cut from: the mesh's identity and every array's revision.
-  std::uint64_t meshId_ = 0;
-  std::vector<std::uint64_t> revisions_;
+  BrickedRenderer::Source source_;  // what the partition was cut from
   std::shared_ptr<const bricks::BrickPartition> whole_;  // the tree over every rank's bricks (no meshes)
   std::shared_ptr<const bricks::BrickPartition> mine_;
   RankRegions regions_;

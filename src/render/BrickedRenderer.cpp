@@ -55,9 +55,14 @@ BrickedRenderer::BrickedRenderer(std::string name, Make make, bricks::Budget bud
 
 BrickedRenderer::~BrickedRenderer() = default;
 
-void BrickedRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
+BrickedRenderer::Source BrickedRenderer::Source::of(const TetMesh& mesh) {
   Source source{mesh.id(), mesh.vertexCount(), mesh.cellCount(), {}};
   for (const PointArray& a : mesh.arrays) source.revisions.push_back(a.revision);
+  return source;
+}
+
+void BrickedRenderer::repartition(const TetMesh& mesh, FrameStats& stats) {
+  Source source = Source::of(mesh);
   if (partition_ && source == source_) return;
   const auto t0 = Clock::now();
   // The renderers of the old bricks go first: their meshes go with the old partition.

@@ -52,15 +52,18 @@ public:
   // The partition the last frame drew (null before the first).
   const bricks::BrickPartition* partition() const { return active_.get(); }
 
-private:
-  // What the partition was made from: the mesh's identity and counts and every array's
-  // revision (bricks carry every point array, interpolated at the cuts).
+  // What a partition was cut from: the mesh's identity and counts and every array's
+  // revision (bricks carry every point array, interpolated at the cuts). A partition is
+  // cut again when it differs (mpi/RankRenderer.h keys on it too).
   struct Source {
     std::uint64_t id = 0;
     std::size_t vertices = 0, cells = 0;
     std::vector<std::uint64_t> revisions;
     bool operator==(const Source&) const = default;
+    static Source of(const TetMesh& mesh);
   };
+
+private:
   void repartition(const TetMesh& mesh, FrameStats& stats);
   // Makes `p` the partition drawn: a new one drops the old bricks' renderers and meshes.
   void activate(std::shared_ptr<const bricks::BrickPartition> p);
