@@ -162,26 +162,29 @@ ModeResult obtainReference(const ReferenceCache& cache, const ReferenceInputs& i
   return refRow;
 }
 
-// Plays `series` in `mode` with `prefetch` steps decoded ahead; frames go to `frameDir`.
-// The static rate is measured when `staticFrames` > 0. The last frame is compared with
-// `reference` (the image of step `referenceStep`).
+// Plays `series` in `mode` with `prefetch` steps decoded ahead; frames go to `frameDir`
+// (when config.writesFiles). The static rate is measured when `staticFrames` > 0. The last
+// frame is compared with `reference` (the image of step `referenceStep`) unless
+// config.timingOnly.
 ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series& series,
                        const std::vector<std::size_t>& steps, const Scene& scene,
                        const ImageRGBA& reference, std::size_t referenceStep, int staticFrames,
-                       const fs::path& frameDir) {
+                       const fs::path& frameDir, const BenchConfig& config) {
   ModeResult r;
   r.mode = mode.name + "/play/prefetch=" + std::to_string(prefetch);
   r.renderer = mode.renderer;
   r.sorter = mode.options.sorter;
   r.params = mode.options.params;
   try {
-    auto renderer = RendererRegistry::instance().create(mode.renderer, mode.options);
+    auto renderer = config.makeRenderer ? config.makeRenderer(mode.renderer, mode.options)
+                                        : RendererRegistry::instance().create(mode.renderer, mode.options);
     PlayerConfig pc;
     pc.prefetch = prefetch;
     pc.onError = OnError::Skip;
     pc.writerThread = true;  // as `ptvr play` does
+    pc.agreeOnStep = config.agreeOnStep;
     Player player(series, *renderer, scene, pc);
-    fs::create_directories(frameDir);
+    if (config.writesFiles) fs::create_directories(frameDir);
     std::mutex lastMutex;
     ImageRGBA last;
     bool haveLast = false;
@@ -191,6 +194,7 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
         last = image;
         haveLast = true;
       }
+      if (!config.writesFiles) return;
       char name[32];
       std::snprintf(name, sizeof name, "%04zu.png", f.step);
       writeImage(image, (frameDir / name).string());
@@ -245,7 +249,9 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
       p.staticSeconds = player.staticFrameSeconds(staticFrames);
       p.staticRate = p.staticSeconds > 0 ? 1.0 / p.staticSeconds : 0;
     }
-    if (haveLast) {
+    if (config.timingOnly) {
+      if (haveLast) r.imageHash = imageHash(last);
+    } else if (haveLast) {
       r.error = compareImages(last, reference);
       r.hasError = true;
       r.imageHash = imageHash(last);
@@ -322,15 +328,16 @@ SceneResult runPlaybackScene(const BenchScene& bs, const std::vector<BenchMode>&
   inputs.timeStep = 0;
   inputs.array = sr.array;
   ImageRGBA reference;
-  ModeResult refRow = obtainReference(cache, inputs, refScene, config, tag, sr, reference, progress);
+  std::optional<ModeResult> refRow;
+  if (!config.timingOnly) refRow = obtainReference(cache, inputs, refScene, config, tag, sr, reference, progress);
 
   printSceneLine(table, sr, "series of " + std::to_string(series.size()) + " steps (" +
                                 series.kindName() + "), reference = step " + std::to_string(last));
   printHeader(table);
-  printRow(table, refRow);
+  if (refRow) printRow(table, *refRow);
   printPlaybackHeader(table);
   table << std::flush;
-  sr.modes.push_back(std::move(refRow));
+  if (refRow) sr.modes.push_back(std::move(*refRow));
 
   const fs::path frames = fs::path(config.outDir) / "frames" / fileName(bs.name);
   std::size_t runIndex = 0;
@@ -344,7 +351,7 @@ SceneResult runPlaybackScene(const BenchScene& bs, const std::vector<BenchMode>&
                << " prefetch " << prefetch << "\n" << std::flush;
       const std::string dir = fileName(mode.name) + "_prefetch" + std::to_string(prefetch);
       ModeResult r = runPlayback(mode, prefetch, series, steps, scene, reference, last,
-                                 measuredStatic ? 0 : bs.staticFrames, frames / dir);
+                                 measuredStatic ? 0 : bs.staticFrames, frames / dir, config);
       if (r.playback) {
         if (!measuredStatic && r.playback->staticRate > 0) {
           staticSeconds = r.playback->staticSeconds;
@@ -392,11 +399,6 @@ BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<Be
       progress << "bench: warning: " << tag << " skipped: no selected mode matches its modes '"
                << bs.modes << "'\n";
       report.skipped.push_back(bs.name + ": no selected mode matches '" + bs.modes + "'");
-      continue;
-    }
-    if (bs.isPlayback() && config.distributed) {
-      progress << "bench: warning: " << tag << " skipped: a playback scene under mpirun (not yet distributed)\n";
-      report.skipped.push_back(bs.name + ": a playback scene under mpirun");
       continue;
     }
     if (bs.isPlayback()) {

@@ -28,9 +28,10 @@ struct BenchConfig {
   bool timingOnly = false;
   // Makes each mode's renderer (null: the registry). `mpirun -np N ptvr bench` gives one
   // that draws the mode across the ranks (mpi/RankRenderer.h): every rank then runs the
-  // same modes in the same order, and playback scenes are skipped (not yet distributed).
+  // same modes in the same order, and plays the playback scenes' steps in step with the
+  // others through agreeOnStep (play/Player.h's PlayerConfig::agreeOnStep).
   std::function<std::unique_ptr<Renderer>(const std::string& renderer, const RendererOptions&)> makeRenderer;
-  bool distributed = false;
+  std::function<std::string(const std::string& error)> agreeOnStep;
   bool writesFiles = true;  // false on MPI ranks other than 0: no images, no cache
 };
 

@@ -163,7 +163,7 @@ Run addBenchCommand(CLI::App& app) {
       config.makeRenderer = [session, composite](const std::string& name, const RendererOptions& ro) {
         return mpi::makeRankRenderer(*session, name, ro, composite);
       };
-      config.distributed = true;
+      config.agreeOnStep = [session](const std::string& error) { return session->agreeOnError(error); };
       rank0 = session->rank() == 0;
       if (!rank0) {
         config.timingOnly = true;

@@ -92,15 +92,25 @@ fi
 
 # bench across 3 ranks: every mode drawn by all, rank 0 renders the reference and writes
 # results.csv (the mode's row ok, its RMSE against the reference within the bar).
-printf '[{"name": "post", "mesh": "%s", "size": [64, 48]}]\n' "$(cd "$(dirname "$mesh")" && pwd)/$(basename "$mesh")" \
-  >"$dir/bench.json"
+# A playback scene plays its series across the ranks, in step (a frame per step, the last
+# compared with its reference), with and without prefetch.
+series_abs=$(cd "$(dirname "$series")" && pwd)/$(basename "$series")
+printf '[{"name": "post", "mesh": "%s", "size": [64, 48]},\n {"name": "two", "series": "%s", "size": [64, 48], "prefetch": [0, 1], "static_frames": 2}]\n' \
+  "$(cd "$(dirname "$mesh")" && pwd)/$(basename "$mesh")" "$series_abs" >"$dir/bench.json"
 if timeout 180 "${run[@]}" -np 3 "$ptvr" bench "$dir/bench.json" --modes default --frames 2 --no-plot \
     -o "$dir/bench-3" >"$dir/bench-3.log" 2>&1; then
-  python3 - "$dir/bench-3/results.csv" <<'PY' || { echo "FAIL: bench on 3 ranks:"; cat "$dir/bench-3.log"; fail=1; }
-import csv, sys
-rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["is_reference"] == "0"]
-assert rows and all(r["status"] == "ok" for r in rows), rows
-assert all(float(r["rmse"]) <= 0.002 for r in rows), [r["rmse"] for r in rows]
+  python3 - "$dir/bench-3/results.json" <<'PY' || { echo "FAIL: bench on 3 ranks:"; cat "$dir/bench-3.log"; fail=1; }
+import json, sys
+report = json.load(open(sys.argv[1]))
+assert not report["skipped"], report["skipped"]
+scenes = {s["name"]: s for s in report["scenes"]}
+assert set(scenes) == {"post", "two"}, list(scenes)
+for name, s in scenes.items():
+    rows = [m for m in s["modes"] if not m["is_reference"]]
+    assert rows and all(m["status"] == "ok" for m in rows), (name, rows)
+    assert all(m["error"]["rmse"] <= 0.002 for m in rows), (name, [m["error"] for m in rows])
+plays = [m for m in scenes["two"]["modes"] if "playback" in m]
+assert len(plays) == 2 and all(m["playback"]["rendered"] == 2 for m in plays), plays
 PY
 else
   echo "FAIL: bench on 3 ranks"; cat "$dir/bench-3.log"; fail=1
