@@ -15,6 +15,15 @@ WEAK = {1: (956, 35, 907, 13.4), 2: (947, 28, 890, 13.1), 3: (1438, 43, 1361, 18
         4: (1711, 64, 1571, 23.9), 6: (2221, 90, 2044, 22.9), 8: (2768, 120, 2551, 25.1)}
 STRONG = {1: (11963, 246, 11416, 9.6), 2: (6831, 314, 6130, 15.5), 4: (6811, 359, 6089, 22.0),
           8: (7794, 428, 6907, 38.8)}
+# tools/mpi-scaling.sh redistribute (a .pvtu of N pieces, ~1M tets per rank): ranks ->
+# (read, clip, exchange) ms of the slowest rank, cells added by clipping and cells moved
+# (fractions of the mesh), MiB sent (all ranks)
+REDIST = {"slabs-z": {1: (162, 0, 56, 0, 0, 0), 2: (240, 81, 95, .053, .527, 18.8), 3: (334, 191, 186, .078, .719, 38.8),
+                      4: (415, 259, 173, .084, .813, 58.7), 6: (626, 535, 297, .100, .913, 100.6),
+                      8: (818, 796, 363, .084, .944, 138.6)},
+          "roundrobin": {2: (291, 71, 131, .053, .531, 21.8), 4: (804, 331, 392, .084, .813, 84.9),
+                         8: (3227, 1627, 1834, .084, .948, 276.2)}}
+TETS = {1: 998250, 2: 1971054, 3: 2958234, 4: 3951018, 6: 6000000, 8: 7986000}
 CORES = 2
 PIXELS = 512 * 512
 BYTES_PER_PIXEL = 16  # float RGBA
@@ -41,10 +50,16 @@ def model_bytes(n, strategy):
     raise ValueError(strategy)
 
 
+def redistribution_bytes(n, cells, clip, vertices_per_cell):
+    """Bytes all ranks send: the moved cells (1 - 1/N of them for pieces unrelated to the
+    boxes), after clipping, 16 bytes a cell and 16 a vertex (12 + 4 for one array)."""
+    return 16 * (1 - 1 / n) * cells * (1 + clip) * (1 + vertices_per_cell)
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "docs/mpi-scaling.png"
     c0, c1 = fit_composite()
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, axes = plt.subplots(1, 4, figsize=(20, 4.2))
     ax = axes[0]
     ns = sorted(WEAK)
     ax.plot(ns, [WEAK[n][0] for n in ns], "o-", label="weak: frame (1M tets per rank)")
@@ -78,6 +93,17 @@ def main():
     ax.set_title("IceT compositing, 512² float RGBA")
     ax.legend(fontsize=8, loc="upper left")
     ax2.legend(fontsize=8, loc="lower right")
+    ax = axes[3]
+    for split, mark, v in (("slabs-z", "o", lambda n: 0.2), ("roundrobin", "s", lambda n: n / 6)):
+        d = REDIST[split]
+        ns = sorted(d)
+        ax.plot(ns, [d[n][5] for n in ns], mark, label=f"{split}: MiB sent (measured)")
+        ax.plot(ns, [redistribution_bytes(n, TETS[n], d[n][3], v(n)) / 2**20 for n in ns], "--",
+                label=f"{split}: model, {'0.2' if split == 'slabs-z' else 'N/6'} vertices per cell")
+    ax.set_xlabel("ranks N")
+    ax.set_ylabel("MiB sent, all ranks")
+    ax.set_title(".pvtu redistribution, ~1M tets per rank")
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(f"wrote {out}; composite fit c0 {c0:.2f} ms, c1 {c1:.2f} ms per doubling")

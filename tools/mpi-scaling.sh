@@ -3,16 +3,24 @@
 # (the default here), each grid drawn from its brick cache (ranks read only their bricks):
 #   weak:   N ranks on a Kuhn grid of about N × CELLS tets (ptvr_make_grid n, 6·n³ tets)
 #   strong: N ranks on one grid (-s n, default 200: 48M tets)
+#   redistribute: N ranks on the weak grids cut into a .pvtu of N pieces (tools/make-pvtu.py,
+#           decomposition -p slabs-z|index|roundrobin, default slabs-z), redistributed
+#           into one k-d box per rank (mpi/Redistribute.h); adds each phase of the load
+#           (the slowest rank's read, clip, exchange), the cells clipping added and the
+#           cells moved (% of the mesh's), and the bytes sent (all ranks' sum)
 # One run per row; OMP_NUM_THREADS = cores / N (at least 1), so N > cores oversubscribes.
 # Prints per row: ranks, tets, the frame (rank 0's whole render call), the slowest rank's
 # load and render, IceT's composite (rank 0's call) and its share of render + composite, peak RSS
 # summed over the ranks is not measured (see bench/README.md for one process's). A row's
 # first run writes its cache (rank 0; not in the frame: the frame is the render call).
-#   tools/mpi-scaling.sh [-b BUILD] [-c CELLS_PER_RANK] [-s STRONG_N] [-r "1 2 4 8"] [weak|strong]...
+#   tools/mpi-scaling.sh [-b BUILD] [-c CELLS_PER_RANK] [-s STRONG_N] [-r "1 2 4 8"] [-p SPLIT]
+#                        [weak|strong|redistribute]...
 set -euo pipefail
-build=build/release cells=1000000 strong=200 ranks="1 2 3 4 6 8"
-while getopts "b:c:s:r:" o; do
-  case $o in b) build=$OPTARG ;; c) cells=$OPTARG ;; s) strong=$OPTARG ;; r) ranks=$OPTARG ;; *) exit 2 ;; esac
+build=build/release cells=1000000 strong=200 ranks="1 2 3 4 6 8" split=slabs-z
+while getopts "b:c:s:r:p:" o; do
+  case $o in
+    b) build=$OPTARG ;; c) cells=$OPTARG ;; s) strong=$OPTARG ;; r) ranks=$OPTARG ;; p) split=$OPTARG ;; *) exit 2 ;;
+  esac
 done
 shift $((OPTIND - 1))
 kinds=("$@")
@@ -54,8 +62,44 @@ print(f"{sys.argv[2]:<7s} {int(sys.argv[3]):>5d} {int(sys.argv[4]):>10d} {frame:
       f"{max(renders):>10.0f} {comp:>10.1f} {100 * comp / (max(renders) + comp):>7.1f}%")
 PY
 }
-printf "%-7s %5s %10s %10s %10s %10s %10s %8s\n" kind ranks tets "frame ms" "load ms" "render ms" "comp. ms" share
+redistribute_row() {  # redistribute_row <ranks> <n>
+  local np=$1 n=$2 mesh
+  mesh=$(grid "$n")
+  local tets=$((6 * n * n * n)) threads=$((cores / np)) pvtu=$dir/pv/kuhn$n-$split-$np.pvtu
+  ((threads >= 1)) || threads=1
+  [ -s "$pvtu" ] || /usr/bin/python3 "$(dirname "$0")/make-pvtu.py" "$mesh" "$pvtu" --pieces "$np" --split "$split" >/dev/null
+  local log=$dir/mpi-redistribute-$split-$np-$n.log
+  OMP_NUM_THREADS=$threads mpirun --oversubscribe --bind-to none -np "$np" "$build/ptvr" render "$pvtu" \
+    --array field --azimuth 30 --elevation 25 --size 512,512 --stats -o "$dir/mpi-redistribute-$np.exr" >"$log" 2>&1 ||
+    { echo "mpi-scaling: redistribute N=$np failed (see $log)" >&2; return; }
+  python3 - "$log" "$np" "$tets" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+rows = re.findall(r"rank \d+: .* load ([0-9.]+) ms \(read ([0-9.]+) ms, clip ([0-9.]+) ms, exchange ([0-9.]+) ms; "
+                  r"cells read \d+, clipped (\d+), sent (\d+) with \d+ vertices, (\d+) bytes\), render ([0-9.]+) ms", text)
+col = lambda k: [float(r[k]) for r in rows]
+frame = float(re.search(r"\n  frame +([0-9.]+) ms", text).group(1))
+comp = float(re.search(r"\n  composite +([0-9.]+) ms \(IceT", text).group(1))
+tets = int(sys.argv[3])
+print(f"redist. {int(sys.argv[2]):>5d} {tets:>10d} {frame:>10.0f} {max(col(0)):>10.0f} {max(col(1)):>8.0f} "
+      f"{max(col(2)):>8.0f} {max(col(3)):>8.0f} {100 * (sum(col(4)) / tets - 1):>7.1f}% {100 * sum(col(5)) / tets:>6.1f}% "
+      f"{sum(col(6)) / 2**20:>10.1f} {max(col(7)):>10.0f} {comp:>10.1f}")
+PY
+}
 for kind in "${kinds[@]}"; do
+  [ "$kind" = redistribute ] || continue
+  printf "%-7s %5s %10s %10s %10s %8s %8s %8s %8s %7s %10s %10s %10s\n" kind ranks tets "frame ms" "load ms" "read ms" \
+    "clip ms" "exch. ms" "+clip" "moved" "sent MiB" "render ms" "comp. ms"
+  for np in $ranks; do
+    redistribute_row "$np" "$(python3 -c "print(round(($np * $cells / 6) ** (1 / 3)))")"
+  done
+done
+header=0
+for kind in "${kinds[@]}"; do
+  [ "$kind" != redistribute ] || continue
+  ((header)) || printf "%-7s %5s %10s %10s %10s %10s %10s %8s\n" kind ranks tets "frame ms" "load ms" "render ms" \
+    "comp. ms" share
+  header=1
   for np in $ranks; do
     if [ "$kind" = weak ]; then
       n=$(python3 -c "print(round(($np * $cells / 6) ** (1 / 3)))")

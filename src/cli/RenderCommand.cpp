@@ -132,7 +132,13 @@ int renderDistributed(const mpi::MpiSession& session, const scene::ViewOptions& 
     for (std::size_t r = 0; r < frame.ranks.size(); ++r) {
       const mpi::RankReport& rr = frame.ranks[r];
       os << "  rank " << r << ": " << std::setprecision(0) << rr.bricks << " bricks, " << rr.cells << " cells, load "
-         << std::setprecision(2) << rr.loadSeconds * 1e3 << " ms, render " << rr.renderSeconds * 1e3 << " ms\n";
+         << std::setprecision(2) << rr.loadSeconds * 1e3 << " ms";
+      if (rr.redistributed)
+        os << " (read " << rr.readSeconds * 1e3 << " ms, clip " << rr.clipSeconds * 1e3 << " ms, exchange "
+           << rr.exchangeSeconds * 1e3 << " ms; cells read " << std::setprecision(0) << rr.cellsRead
+           << ", clipped " << rr.cellsClipped << ", sent " << rr.cellsSent << " with " << rr.verticesSent
+           << " vertices, " << rr.bytesSent << " bytes)" << std::setprecision(2);
+      os << ", render " << rr.renderSeconds * 1e3 << " ms\n";
     }
     os << "  composite " << std::setw(10) << frame.composite.seconds * 1e3 << " ms (IceT "
        << frame.composite.icetSeconds * 1e3 << " ms, rank 0 sent " << std::setprecision(0)

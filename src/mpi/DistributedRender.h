@@ -19,6 +19,12 @@ namespace ptvr::mpi {
 
 struct RankReport {
   double bricks = 0, cells = 0, renderSeconds = 0, loadSeconds = 0;
+  // A .pvtu's redistribution (part of the load): reading the pieces, clipping at the
+  // ranks' planes, the exchange; the cells read and after clipping, and what this rank
+  // sent to the others (all 0 without one).
+  bool redistributed = false;
+  double readSeconds = 0, clipSeconds = 0, exchangeSeconds = 0;
+  double cellsRead = 0, cellsClipped = 0, cellsSent = 0, verticesSent = 0, bytesSent = 0;
 };
 
 struct DistributedFrame {

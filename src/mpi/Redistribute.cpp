@@ -120,14 +120,18 @@ void unpackInto(const char* p, TetMesh& into) {
 }
 
 // Sends each rank its leaf's cells (MPI_Alltoallv) and welds what arrives into one mesh;
-// `bytesSent` is what this rank sent to the others.
+// `out` gets what this rank sent to the others (bytes, cells, vertices).
 TetMesh exchange(const MpiSession& mpi, std::vector<TetMesh>& leaves, const glm::dvec3& origin,
-                 const std::vector<std::string>& names, const std::string& path, double& bytesSent) {
+                 const std::vector<std::string>& names, const std::string& path, Redistributed& out) {
   const int n = mpi.size();
   const auto un = static_cast<std::size_t>(n);
   std::vector<std::vector<char>> packed(un);
   std::vector<long long> sendCounts(un), recvCounts(un);
   for (int r = 0; r < n; ++r) {
+    if (r != mpi.rank()) {
+      out.cellsSent += double(leaves[std::size_t(r)].cellCount());
+      out.verticesSent += double(leaves[std::size_t(r)].vertexCount());
+    }
     leaves[std::size_t(r)].origin = origin;
     packed[std::size_t(r)] = pack(leaves[std::size_t(r)]);
     sendCounts[std::size_t(r)] = (long long)packed[std::size_t(r)].size();
@@ -154,7 +158,7 @@ TetMesh exchange(const MpiSession& mpi, std::vector<TetMesh>& leaves, const glm:
   leaves.clear();
   MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_CHAR, recv.data(), rc.data(), rd.data(), MPI_CHAR,
                 MPI_COMM_WORLD);
-  bytesSent = double(sendTotal - sendCounts[std::size_t(mpi.rank())]);
+  out.bytesSent = double(sendTotal - sendCounts[std::size_t(mpi.rank())]);
   TetMesh mesh;
   mesh.origin = origin;
   mesh.sourcePath = path + "#rank" + std::to_string(mpi.rank());
@@ -224,6 +228,7 @@ Redistributed redistributePvtu(const MpiSession& mpi, const std::string& path, c
   // The whole mesh's summary: the cells read, the bounds, each array's range.
   out.summary.sourcePath = path;
   out.summary.bounds = world;
+  out.cellsRead = double(local.cellCount());
   unsigned long long cells = local.cellCount(), allCells = 0, verts = local.vertexCount(), allVerts = 0;
   MPI_Allreduce(&cells, &allCells, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
   MPI_Allreduce(&verts, &allVerts, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
@@ -252,7 +257,8 @@ Redistributed redistributePvtu(const MpiSession& mpi, const std::string& path, c
 
   // Each leaf's cells to its rank.
   t0 = Clock::now();
-  out.mesh = exchange(mpi, leaves, origin, names, path, out.bytesSent);
+  for (const TetMesh& leaf : leaves) out.cellsClipped += double(leaf.cellCount());
+  out.mesh = exchange(mpi, leaves, origin, names, path, out);
   out.exchangeSeconds = secondsSince(t0);
   // The ranks' boxes carry their cells, for the report and rankOrder.
   const std::vector<double> each = mpi.gather(double(out.mesh.cellCount()));

@@ -23,7 +23,9 @@ struct Redistributed {
   bricks::BrickPartition ranks; // the tree over the ranks: brick r is rank r's box (no meshes)
   MeshSummary summary;          // the whole mesh: bounds, the cells read, arrays and ranges
   std::size_t piecesRead = 0;
-  double bytesSent = 0, readSeconds = 0, cutSeconds = 0, exchangeSeconds = 0;
+  double cellsRead = 0, cellsClipped = 0;  // this rank's cells as read, and after clipping at the ranks' planes
+  double bytesSent = 0, cellsSent = 0, verticesSent = 0;  // to the other ranks
+  double readSeconds = 0, cutSeconds = 0, exchangeSeconds = 0;
 };
 
 // A collective; throws Error (on every rank alike) when a rank cannot read its pieces.

@@ -55,8 +55,19 @@ fi
 pvtu="$(dirname "$mesh")/../tests/io/data/pvtu/post.pvtu"
 "$ptvr" render "$mesh" --renderer reference --size 96,72 -o "$dir/pvtu-single.exr" >/dev/null 2>&1
 for n in 2 3 4 8; do
-  if timeout 120 "${run[@]}" -np "$n" "$ptvr" render "$pvtu" --renderer reference --size 96,72 \
+  if timeout 120 "${run[@]}" -np "$n" "$ptvr" render "$pvtu" --renderer reference --size 96,72 --stats \
       -o "$dir/pvtu-$n.exr" >"$dir/pvtu-$n.log" 2>&1; then
+    # --stats reports each rank's redistribution; the cells read add up to the mesh's, and
+    # the bytes sent are the packed cells and vertices (16 bytes each, one array).
+    python3 - "$dir/pvtu-$n.log" "$n" <<'PY' || { echo "FAIL: the .pvtu's --stats on $n ranks:"; cat "$dir/pvtu-$n.log"; fail=1; }
+import re, sys
+rows = re.findall(r"rank \d+: .*cells read (\d+), clipped (\d+), sent (\d+) with (\d+) vertices, (\d+) bytes", open(sys.argv[1]).read())
+assert len(rows) == int(sys.argv[2]), rows
+assert sum(int(r[0]) for r in rows) == 8750, rows
+for read, clipped, cells, verts, sent in rows:
+    assert int(clipped) >= int(read) and int(cells) <= int(clipped), rows
+    assert int(sent) == 16 * (int(cells) + int(verts)) + 24 * (int(sys.argv[2]) - 1), rows
+PY
     "$ptvr" compare "$dir/pvtu-$n.exr" "$dir/pvtu-single.exr" --rmse 1e-5 >"$dir/pvtu-$n-compare.log" 2>&1 ||
       { echo "FAIL: the .pvtu on $n ranks differs:"; cat "$dir/pvtu-$n-compare.log"; fail=1; }
   else
