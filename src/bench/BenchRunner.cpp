@@ -1,7 +1,5 @@
 #include "bench/BenchRunner.h"
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +16,7 @@
 #include "core/Hash.h"
 #include "render/Counters.h"
 #include "core/IsoSurface.h"
+#include "core/OutOfMemory.h"
 #include "image/ImageIO.h"
 #include "io/Series.h"
 #include "play/Player.h"
@@ -27,12 +26,6 @@
 namespace ptvr::bench {
 
 namespace fs = std::filesystem;
-double peakRssMiB() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;  // Linux: KiB
-}
-
 namespace {
 
 std::string fileName(std::string mode) {
@@ -113,7 +106,7 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
   } catch (const std::exception& e) {
     r.status = e.what();
   }
-  r.peakRssMiB = peakRssMiB();
+  r.peakRssMiB = peakResidentMiB();
   return r;
 }
 
@@ -158,7 +151,7 @@ ModeResult obtainReference(const ReferenceCache& cache, const ReferenceInputs& i
     refRow.hasError = true;
     refRow.error = compareImages(reference, reference);
   }
-  refRow.peakRssMiB = peakRssMiB();
+  refRow.peakRssMiB = peakResidentMiB();
   return refRow;
 }
 
@@ -263,7 +256,7 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
   } catch (const std::exception& e) {
     r.status = e.what();
   }
-  r.peakRssMiB = peakRssMiB();
+  r.peakRssMiB = peakResidentMiB();
   return r;
 }
 

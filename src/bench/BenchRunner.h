@@ -113,7 +113,5 @@ struct BenchReport {
 BenchReport runBench(const std::vector<BenchScene>& scenes, const std::vector<BenchMode>& modes,
                      const BenchConfig& config, std::ostream& table, std::ostream& progress);
 
-// Process peak resident set size so far (getrusage ru_maxrss), MiB.
-double peakRssMiB();
 
 }  // namespace ptvr::bench

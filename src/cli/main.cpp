@@ -1,6 +1,7 @@
 // ptvr: projected-tetrahedra volume renderer for unstructured tetrahedral meshes.
 #include <iostream>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 
 #include "cli/Commands.h"
 #include "core/Error.h"
+#include "core/OutOfMemory.h"
 #include "renderers/Builtin.h"
 #include "sort/gl/GlSorters.h"
 #ifdef PTVR_WITH_MPI
@@ -83,6 +85,9 @@ int main(int argc, char** argv) {
     // rank 0 says it.
     if (quiet()) return 1;
     std::cerr << "ptvr: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ptvr: error: " << ptvr::outOfMemoryMessage() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "ptvr: internal error: " << e.what() << "\n";

@@ -3,7 +3,7 @@
 # scene/IsoOptionText for --iso and --light); ptvr_forbid_links keeps it that way.
 add_library(ptvr_core STATIC TetMesh.cpp Camera.cpp TransferFunction.cpp ColorConversion.cpp Ciede2000.cpp
   TransferFunctionNodes.cpp
-  VertexGradients.cpp IsoSurface.cpp Glob.cpp ImageComposite.cpp MeshSummary.cpp)
+  VertexGradients.cpp IsoSurface.cpp Glob.cpp ImageComposite.cpp MeshSummary.cpp OutOfMemory.cpp)
 target_include_directories(ptvr_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # OpenMP: the face adjacency sorts its buckets in parallel.
 target_link_libraries(ptvr_core PUBLIC glm::glm PRIVATE ptvr_warnings OpenMP::OpenMP_CXX)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/Error.h"
+#include "core/OutOfMemory.h"
 #include "io/MeshFormats.h"
 #include "io/NumberFormat.h"
 
@@ -82,8 +83,8 @@ TetMesh readMesh(const std::string& path, const ReadOptions& options) {
   try {
     return readChecked(path, options);
   } catch (const std::bad_alloc&) {
-    throw Error("readMesh: " + path + ": out of memory while reading: the file asks for more "
-                "than this machine has (a corrupt or hostile header?)");
+    throw Error("readMesh: " + path + ": " + outOfMemoryMessage("reading") +
+                ": a mesh this large, or a corrupt or hostile header that asks for more than there is");
   } catch (const std::length_error&) {
     throw Error("readMesh: " + path + ": a count in the file is too large to hold (a corrupt or "
                 "hostile header?)");

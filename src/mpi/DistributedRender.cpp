@@ -163,7 +163,7 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
   });
   const double renderSeconds = secondsSince(t1);
 
-  together(mpi, [&] { out.image = compositor->composite(frame.image, share.order(frame.scene.camera), out.composite); });
+  together(mpi, [&] { out.image = compositor->composite(mpi, frame.image, share.order(frame.scene.camera), out.composite); });
   out.scene = frame.scene;
   out.renderer = frame.renderer;
   out.stats = frame.stats;

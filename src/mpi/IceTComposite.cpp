@@ -6,11 +6,14 @@
 #include <IceTMPI.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <utility>
 
 #include "core/Clock.h"
 #include "core/Error.h"
+#include "core/OutOfMemory.h"
+#include "mpi/Together.h"
 
 namespace ptvr::mpi {
 
@@ -73,9 +76,19 @@ IceTCompositor::~IceTCompositor() {
   delete state_;
 }
 
-ImageRGBA IceTCompositor::composite(const ImageRGBA& mine, const std::vector<int>& frontToBack,
+ImageRGBA IceTCompositor::composite(const MpiSession& mpi, const ImageRGBA& mine, const std::vector<int>& frontToBack,
                                     CompositeStats& stats) {
   const auto t0 = Clock::now();
+  // The headroom IceT's buffers need: its state images (the input, sparse copies for the
+  // exchange, the result), taken and given back untouched, so only a limit can refuse it.
+  together(mpi, [&] {
+    const std::size_t bytes = std::size_t(kIceTImages) * mine.pixels.size() * sizeof(mine.pixels[0]);
+    void* volatile probe = std::malloc(bytes);  // volatile: the compiler may not drop the pair
+    const bool fits = probe != nullptr;
+    std::free(probe);
+    if (!fits)
+      throw Error(outOfMemoryMessage("reserving IceT's " + std::to_string(bytes >> 20) + " MiB of compositing buffers"));
+  });
   icetSetContext(state_->context);
   icetResetTiles();
   icetAddTile(0, 0, mine.width, mine.height, 0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/Image.h"
+#include "mpi/MpiSession.h"
 
 namespace ptvr::mpi {
 
@@ -29,8 +30,12 @@ public:
   IceTCompositor& operator=(const IceTCompositor&) = delete;
 
   // `mine` is this rank's image; `frontToBack` every rank once. Rank 0 gets the image,
-  // the others an empty one. A collective.
-  ImageRGBA composite(const ImageRGBA& mine, const std::vector<int>& frontToBack, CompositeStats& stats);
+  // the others an empty one. A collective. IceT crashes when it cannot allocate its
+  // buffers, so every rank first checks that they fit (kIceTImages images more), and all
+  // throw the out-of-memory error of a rank whose do not.
+  ImageRGBA composite(const MpiSession& mpi, const ImageRGBA& mine, const std::vector<int>& frontToBack,
+                      CompositeStats& stats);
+  static constexpr int kIceTImages = 8;
 
 private:
   struct State;

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <thread>
 
@@ -54,6 +55,17 @@ MpiSession::~MpiSession() {
 
 MpiSession* MpiSession::current() { return g_session; }
 
+namespace {
+
+bool namesItsRank(const std::string& text) {
+  if (text.rfind("rank ", 0) != 0) return false;
+  std::size_t i = 5;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+  return i > 5 && text.compare(i, 2, ": ") == 0;
+}
+
+}  // namespace
+
 std::string MpiSession::agreeOnError(const std::string& error) const {
   // The lowest rank with an error, then its text.
   const int mine = error.empty() ? size_ : rank_;
@@ -65,6 +77,9 @@ std::string MpiSession::agreeOnError(const std::string& error) const {
   std::string text(std::size_t(length), '\0');
   if (rank_ == first) text = error;
   MPI_Bcast(text.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
+  // An error agreed already (a step inside a step, or a frame's error agreed again by the
+  // player) names its rank: it keeps its text.
+  if (namesItsRank(text)) return text;
   return "rank " + std::to_string(first) + ": " + text;
 }
 

@@ -25,8 +25,8 @@ public:
   static MpiSession* current();
 
   // Every rank passes its own `error` ("" when it has none); all get back the first
-  // rank's error with its rank number ("rank 2: ..."), or "" when no rank has one. A
-  // collective: every rank must call it.
+  // rank's error with its rank number ("rank 2: ..."; an error that begins so already
+  // keeps its text), or "" when no rank has one. A collective: every rank must call it.
   std::string agreeOnError(const std::string& error) const;
   // Throws Error on every rank when `text` (e.g. the command line, the bricks) is not the same on all
   // ranks, naming the first rank that differs from rank 0.

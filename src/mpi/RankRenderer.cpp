@@ -50,7 +50,7 @@ ImageRGBA RankRenderer::render(const Scene& scene, FrameStats& stats) {
   });
   CompositeStats composite;
   ImageRGBA out;
-  together(mpi_, [&] { out = compositor_.composite(image, rankOrder(*whole_, regions_, scene.camera), composite); });
+  together(mpi_, [&] { out = compositor_.composite(mpi_, image, rankOrder(*whole_, regions_, scene.camera), composite); });
   stats.addPhase("composite", composite.seconds);
   if (mpi_.rank() != 0) return ImageRGBA(scene.width, scene.height);
   return out;

@@ -4,11 +4,13 @@
 // the same bricks.
 #include <cstddef>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "bricks/BrickBudget.h"
 #include "bricks/BrickPartition.h"
 #include "core/Error.h"
+#include "core/OutOfMemory.h"
 #include "mpi/MpiSession.h"
 
 namespace ptvr::mpi {
@@ -19,6 +21,8 @@ void together(const MpiSession& mpi, F&& step) {
   std::string error;
   try {
     step();
+  } catch (const std::bad_alloc&) {
+    error = outOfMemoryMessage();
   } catch (const std::exception& e) {
     error = *e.what() ? e.what() : "an error without a message";
   } catch (...) {

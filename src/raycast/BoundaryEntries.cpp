@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/Error.h"
+#include "core/OutOfMemory.h"
 
 namespace ptvr::raycast {
 
@@ -19,6 +20,18 @@ namespace {
 // first entry even behind the eye), so its rays start this far before o: beyond the unit
 // sphere the normalised mesh lies in.
 constexpr float kLead = 4.f;
+
+// Embree's error code, in words.
+std::string embreeError(RTCError e) {
+  switch (e) {
+    case RTC_ERROR_OUT_OF_MEMORY: return outOfMemoryMessage();
+    case RTC_ERROR_UNSUPPORTED_CPU: return "this CPU is not supported";
+    case RTC_ERROR_INVALID_ARGUMENT: return "an invalid argument";
+    case RTC_ERROR_INVALID_OPERATION: return "an invalid operation";
+    case RTC_ERROR_CANCELLED: return "cancelled";
+    default: return "error " + std::to_string(int(e));
+  }
+}
 
 // The intersect context of one query: Embree's first, then where the hits go.
 struct CollectContext {
@@ -46,8 +59,7 @@ void collectEntering(const RTCFilterFunctionNArguments* args) {
 
 BoundaryEntries::BoundaryEntries(const WalkMesh& mesh) {
   device_ = rtcNewDevice("verbose=0");
-  if (!device_) throw Error("raycast: Embree: rtcNewDevice failed (error " +
-                            std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_) throw Error("raycast: Embree: rtcNewDevice failed: " + embreeError(rtcGetDeviceError(nullptr)));
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
@@ -61,8 +73,8 @@ BoundaryEntries::BoundaryEntries(const WalkMesh& mesh) {
     if (!v || !idx) {
       rtcReleaseGeometry(g);
       release();
-      throw Error("raycast: Embree could not allocate buffers for " +
-                  std::to_string(mesh.boundary.size()) + " boundary triangles");
+      throw Error("raycast: Embree could not allocate buffers for " + std::to_string(mesh.boundary.size()) +
+                  " boundary triangles: " + outOfMemoryMessage());
     }
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
       for (int k = 0; k < 4; ++k) v[4 * i + k] = mesh.vertices[i][k];
@@ -77,7 +89,7 @@ BoundaryEntries::BoundaryEntries(const WalkMesh& mesh) {
   rtcCommitScene(scene_);
   if (const RTCError e = rtcGetDeviceError(device_); e != RTC_ERROR_NONE) {
     release();
-    throw Error("raycast: Embree scene build failed (error " + std::to_string(int(e)) + ")");
+    throw Error("raycast: Embree scene build failed: " + embreeError(e));
   }
 }
 

@@ -172,3 +172,11 @@ set_tests_properties(cli.render.interrupted_leaves_no_file PROPERTIES LABELS cpu
 add_test(NAME cli.render.first_array_only COMMAND "${CMAKE_COMMAND}" -DPTVR=${PTVR_EXE}
   -DOUT_DIR=${PTVR_TEST_OUTPUT}/first_array -P "${CMAKE_CURRENT_SOURCE_DIR}/first_array.cmake")
 set_tests_properties(cli.render.first_array_only PROPERTIES LABELS cpu)
+# Out of memory (a data limit too small for a 1600² image) is an error that says so, with
+# the limit, exit status 1, and no image: not an internal error.
+add_test(NAME cli.render.out_of_memory_says_so COMMAND bash -c
+  "ulimit -d 200000 && ! \"$1\" render meshes/post.vtk --size 1600,1600 -o \"$2\" && test ! -e \"$2\" && echo failed, no image"
+  bash ${PTVR_EXE} ${PTVR_TEST_OUTPUT}/out_of_memory.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.out_of_memory_says_so PROPERTIES LABELS gl
+  PASS_REGULAR_EXPRESSION "ptvr: error: .*out of memory.*ulimit -d 200000 KiB.*failed, no image"
+  FAIL_REGULAR_EXPRESSION "internal error")

@@ -2,7 +2,8 @@
 # Faults under mpirun (issue #19): every fault ends every rank, with an error, in under
 # 30 s, and writes no image. A mesh no rank can read: the first rank's error, named. A
 # command other than render: refused. A .pvtu with a piece missing or truncated: the
-# first rank's error, naming the piece. A rank killed mid-render (SIGKILL, as the OOM
+# first rank's error, naming the piece. A rank out of memory (bad_alloc under a data
+# limit): its error, naming the cause. A rank killed mid-render (SIGKILL, as the OOM
 # killer does): mpirun ends the others.
 #   mpi_faults.sh <mpirun> <ptvr> <mesh> <scratch folder>
 set -u
@@ -38,6 +39,19 @@ for fault in missing truncated; do
   fails_with "a $fault piece" "$dir/$fault.log" "ptvr: error: rank [0-9]+: readPvtu: .*$want" 3 \
     render "$dir/$fault/post.pvtu" -o "$dir/never.png"
 done
+
+# A rank out of memory (a data limit on rank 1 alone, as a smaller node would have): every
+# rank ends with rank 1's error, which says so, and no image is written.
+start=$SECONDS
+timeout 60 "${run[@]}" -np 1 "$ptvr" render "$mesh" --size 1600,1600 -o "$dir/never.png" : \
+  -np 1 bash -c "ulimit -d 200000 && exec \"$ptvr\" render \"$mesh\" --size 1600,1600 -o \"$dir/never.png\"" \
+  >"$dir/oom.log" 2>&1
+rc=$?
+((rc != 0 && rc != 124)) || { echo "FAIL: a rank out of memory: rc $rc"; fail=1; }
+grep -Eq "ptvr: error: rank 1: .*out of memory.*ulimit -d 200000 KiB" "$dir/oom.log" ||
+  { echo "FAIL: a rank out of memory: no error naming rank 1 and the cause in:"; cat "$dir/oom.log"; fail=1; }
+((SECONDS - start < 30)) || { echo "FAIL: a rank out of memory took $((SECONDS - start)) s"; fail=1; }
+[ -e "$dir/never.png" ] && { echo "FAIL: an image was written by a run with a rank out of memory"; fail=1; }
 
 # Only render runs as many ranks.
 timeout 60 "${run[@]}" -np 2 "$ptvr" convert "$mesh" --bricks "$dir/never.bricks" --brick-cells 1000 >"$dir/convert.log" 2>&1 &&
