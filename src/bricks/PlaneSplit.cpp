@@ -114,6 +114,12 @@ std::vector<double> planeDistances(const TetMesh& mesh, const AxisPlane& plane, 
 
 }  // namespace
 
+std::size_t snappedAt(const TetMesh& mesh, const AxisPlane& plane, bool parallel) {
+  std::size_t snapped = 0;
+  (void)planeDistances(mesh, plane, parallel, snapped);
+  return snapped;
+}
+
 SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool parallel) {
   const auto nv = std::int64_t(mesh.vertexCount());
   const auto nc = std::int64_t(mesh.cellCount());

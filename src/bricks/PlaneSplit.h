@@ -37,4 +37,26 @@ struct SplitResult {
 // thread count. The two meshes keep `mesh`'s origin, array names and source path.
 SplitResult splitAtPlane(const TetMesh& mesh, const AxisPlane& plane, bool parallel);
 
+// The vertices splitAtPlane would snap onto `plane` (its SplitResult::snappedVertices),
+// without splitting.
+std::size_t snappedAt(const TetMesh& mesh, const AxisPlane& plane, bool parallel);
+
+// A plane near `plane` at which `snapped(value)` is 0, for a cut that must not snap: the
+// decision to snap a vertex depends on the cells around it, so two meshes that share a
+// face but not all the cells around its vertices (two ranks' fragments) could decide it
+// differently and cut that face differently. Tries the value itself, then values moved by
+// fractions of `step` within (lo, hi); returns the first clear one, or `plane` when none
+// is (then the caller snaps). `snapped` may be a collective (the same calls on every rank).
+template <class Snapped>
+AxisPlane planeClearOfSnaps(AxisPlane plane, float step, float lo, float hi, Snapped&& snapped) {
+  static constexpr float kMoves[] = {0.f, 0.37f, -0.29f, 0.61f, -0.53f, 0.17f, -0.83f, 0.91f};
+  for (float m : kMoves) {
+    AxisPlane p = plane;
+    p.value = plane.value + m * step;
+    if (m != 0.f && !(p.value > lo && p.value < hi)) continue;
+    if (snapped(p) == 0) return p;
+  }
+  return plane;
+}
+
 }  // namespace ptvr::bricks

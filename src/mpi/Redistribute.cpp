@@ -59,8 +59,17 @@ struct RankTree {
         break;
       }
     }
-    const float value = float(double(lo[axis]) + width * edge);
-    bricks::SplitResult cut = bricks::splitAtPlane(fragment, {axis, value}, true);
+    // A plane where no rank snaps a vertex: the ranks' fragments share faces but not all
+    // the cells around them, and could decide a snap differently (bricks/PlaneSplit.h).
+    const bricks::AxisPlane plane = bricks::planeClearOfSnaps(
+        {axis, float(double(lo[axis]) + width * edge)}, float(width), lo[axis], hi[axis],
+        [&](const bricks::AxisPlane& p) {
+          unsigned long long mine = bricks::snappedAt(fragment, p, true), all = 0;
+          MPI_Allreduce(&mine, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+          return all;
+        });
+    const float value = plane.value;
+    bricks::SplitResult cut = bricks::splitAtPlane(fragment, plane, true);
     fragment = TetMesh();
     bricks::KdNode& n = tree.nodes[std::size_t(node)];
     n.axis = axis;

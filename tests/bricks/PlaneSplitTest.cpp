@@ -67,5 +67,45 @@ TEST(PlaneSplit, APlaneThroughVerticesCutsNothing) {
   EXPECT_EQ(r.below.cellCount(), r.above.cellCount());
 }
 
+// Two tets sharing the face (a, b, v), each a fragment of its own (as two ranks hold
+// them). v lies 1e-4 below the plane z = 0; the far vertex of the first is 1 above (its
+// edge from v crosses 1e-4 of its length from v: snapped), the second's 0.01 above (1e-2:
+// not). The two would cut their shared face differently.
+TetMesh tetAt(const glm::vec3& far) {
+  TetMesh m;
+  m.positions = {{0, 0, -1e-4f}, {1, 0, -0.5f}, {0, 1, -0.5f}, far};
+  m.tets = {{0, 1, 2, 3}};
+  m.arrays.push_back({"s", {0, 1, 2, 3}, 0});
+  return m;
+}
+
+TEST(PlaneSplit, SnappingDependsOnTheCellsAroundAVertexAndPlaneClearOfSnapsAvoidsIt) {
+  const TetMesh first = tetAt({0.2f, 0.2f, 1.0f}), second = tetAt({0.2f, 0.2f, 0.01f});
+  const AxisPlane plane{2, 0.f};
+  EXPECT_EQ(snappedAt(first, plane, false), 1u);
+  EXPECT_EQ(snappedAt(second, plane, false), 0u);
+  EXPECT_EQ(snappedAt(first, plane, false), splitAtPlane(first, plane, false).snappedVertices);
+  // Over both fragments (as the ranks' sum), a plane moved by a fraction of the step snaps
+  // neither, and stays inside the box.
+  int calls = 0;
+  const auto both = [&](const AxisPlane& p) {
+    ++calls;
+    return snappedAt(first, p, false) + snappedAt(second, p, false);
+  };
+  const AxisPlane clear = planeClearOfSnaps(plane, 1e-2f, -0.5f, 0.01f, both);
+  EXPECT_NE(clear.value, plane.value);
+  EXPECT_GT(clear.value, -0.5f);
+  EXPECT_LT(clear.value, 0.01f);
+  EXPECT_EQ(both(clear), 0u);
+  EXPECT_EQ(splitAtPlane(first, clear, false).snappedVertices, 0u);
+  EXPECT_EQ(splitAtPlane(second, clear, false).snappedVertices, 0u);
+  // A plane that snaps nothing is kept as it is, after one look.
+  calls = 0;
+  EXPECT_EQ(planeClearOfSnaps(AxisPlane{2, -0.25f}, 1e-2f, -0.5f, 0.01f, both).value, -0.25f);
+  EXPECT_EQ(calls, 1);
+  // When every try snaps, the plane comes back unchanged (the caller snaps).
+  EXPECT_EQ(planeClearOfSnaps(plane, 1e-2f, -0.5f, 0.01f, [](const AxisPlane&) { return 1; }).value, 0.f);
+}
+
 }  // namespace
 }  // namespace ptvr::bricks
