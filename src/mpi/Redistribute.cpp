@@ -146,33 +146,46 @@ TetMesh exchange(const MpiSession& mpi, std::vector<TetMesh>& leaves, const glm:
     sendCounts[std::size_t(r)] = (long long)packed[std::size_t(r)].size();
   }
   MPI_Alltoall(sendCounts.data(), 1, MPI_LONG_LONG, recvCounts.data(), 1, MPI_LONG_LONG, MPI_COMM_WORLD);
+  // MPI_Alltoallv counts in ints: in bytes that would cap a rank's exchange at 2 GiB, so
+  // each fragment travels as whole blocks of kBlock bytes (the tail padded).
+  constexpr long long kBlock = 4096;
+  const auto blocks = [](long long bytes) { return (bytes + kBlock - 1) / kBlock; };
   std::vector<int> sc(un), rc(un), sd(un), rd(un);
-  long long sendTotal = 0, recvTotal = 0;
+  long long sendBlocks = 0, recvBlocks = 0;
   for (int r = 0; r < n; ++r) {
-    sd[std::size_t(r)] = int(sendTotal);
-    rd[std::size_t(r)] = int(recvTotal);
-    sc[std::size_t(r)] = int(sendCounts[std::size_t(r)]);
-    rc[std::size_t(r)] = int(recvCounts[std::size_t(r)]);
-    sendTotal += sendCounts[std::size_t(r)];
-    recvTotal += recvCounts[std::size_t(r)];
+    const auto u = std::size_t(r);
+    if (sendBlocks > std::numeric_limits<int>::max() || recvBlocks > std::numeric_limits<int>::max()) break;
+    sd[u] = int(sendBlocks);
+    rd[u] = int(recvBlocks);
+    sc[u] = int(blocks(sendCounts[u]));
+    rc[u] = int(blocks(recvCounts[u]));
+    sendBlocks += blocks(sendCounts[u]);
+    recvBlocks += blocks(recvCounts[u]);
   }
-  const bool fits = sendTotal <= std::numeric_limits<int>::max() && recvTotal <= std::numeric_limits<int>::max();
+  const bool fits = sendBlocks <= std::numeric_limits<int>::max() && recvBlocks <= std::numeric_limits<int>::max();
   together(mpi, [&] {
-    if (!fits) throw Error("redistribute: more than 2 GiB to exchange on one rank (MPI_Alltoallv's int counts)");
+    if (!fits) throw Error("redistribute: more than 8 TiB to exchange on one rank (MPI_Alltoallv's int counts)");
   });
-  std::vector<char> send(static_cast<std::size_t>(sendTotal)), recv(static_cast<std::size_t>(recvTotal));
+  std::vector<char> send(static_cast<std::size_t>(sendBlocks * kBlock)),
+      recv(static_cast<std::size_t>(recvBlocks * kBlock));
   for (int r = 0; r < n; ++r)
-    std::copy(packed[std::size_t(r)].begin(), packed[std::size_t(r)].end(), send.begin() + sd[std::size_t(r)]);
+    std::copy(packed[std::size_t(r)].begin(), packed[std::size_t(r)].end(),
+              send.begin() + std::ptrdiff_t(sd[std::size_t(r)]) * kBlock);
   packed.clear();
   leaves.clear();
-  MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_CHAR, recv.data(), rc.data(), rd.data(), MPI_CHAR,
-                MPI_COMM_WORLD);
+  MPI_Datatype block;
+  MPI_Type_contiguous(int(kBlock), MPI_BYTE, &block);
+  MPI_Type_commit(&block);
+  MPI_Alltoallv(send.data(), sc.data(), sd.data(), block, recv.data(), rc.data(), rd.data(), block, MPI_COMM_WORLD);
+  MPI_Type_free(&block);
+  long long sendTotal = 0;
+  for (long long c : sendCounts) sendTotal += c;
   out.bytesSent = double(sendTotal - sendCounts[std::size_t(mpi.rank())]);
   TetMesh mesh;
   mesh.origin = origin;
   mesh.sourcePath = path + "#rank" + std::to_string(mpi.rank());
   for (const std::string& name : names) mesh.arrays.push_back({name, {}, 0});
-  for (int r = 0; r < n; ++r) unpackInto(recv.data() + rd[std::size_t(r)], mesh);
+  for (int r = 0; r < n; ++r) unpackInto(recv.data() + std::ptrdiff_t(rd[std::size_t(r)]) * kBlock, mesh);
   io::weldCoincidentVertices(mesh);
   mesh.invalidate();
   return mesh;
