@@ -230,6 +230,9 @@ void main() {
   // the piece that contains the start, seen in the direction of travel
   int k = haptCountBelow(sf, ascending) - 1;
   float s0 = sf;
+#ifdef HAPT_PREINT_TABLE
+  float a0 = haptPreintScalarAxis(sf);  // s0 on the table's scalar axis
+#endif
   vec4 acc = vec4(0.0);
 #if HAPT_ISO_COUNT > 0
   // The next surface the ray meets: ascending the first value ≥ sf, descending the last
@@ -238,8 +241,8 @@ void main() {
   float perValue = sb != sf ? 1.0 / (sb - sf) : 0.0;
 #endif
   for (int guard = 0; guard <= HAPT_NODE_COUNT + HAPT_ISO_COUNT; ++guard) {
-#if defined(HAPT_NO_VOLUME) || defined(HAPT_PREINT_TABLE)
-    // no breakpoints to stop at: the table integrates across them
+#if defined(HAPT_NO_VOLUME) || defined(HAPT_PREINT_WHOLE)
+    // no breakpoints to stop at (preint-whole: the table integrates across them)
     float s1 = sb;
 #else
     float s1 = ascending ? min(sb, haptNodeX(k + 1)) : max(sb, haptNodeX(k));
@@ -252,7 +255,11 @@ void main() {
 #ifndef HAPT_NO_VOLUME
     float pieceLength = sb != sf ? abs(s1 - s0) * perScalar : len;
 #ifdef HAPT_PREINT_TABLE
-    vec4 piece = haptPreintTable(s0, s1, pieceLength);
+    // A piece within one breakpoint interval, on the table's adapted scalar axis: its
+    // bilinear cell never straddles a kink (PreintegrationTable::integrate).
+    float a1 = haptPreintScalarAxis(s1);
+    vec4 piece = haptPreintTableAt(a0, a1, pieceLength);
+    a0 = a1;
 #else
     vec4 piece = haptPiece(haptPieceValue(k, s0), haptPieceValue(k, s1), pieceLength);
 #endif

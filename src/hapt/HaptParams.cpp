@@ -26,6 +26,7 @@ constexpr Choice<HaptIntegration> kIntegrate[] = {
     {"ppi", HaptIntegration::Ppi},
     {"table", HaptIntegration::PsiTable},
     {"preint", HaptIntegration::Preint},
+    {"preint-whole", HaptIntegration::PreintWhole},
     {"linear", HaptIntegration::Linear},
 };
 // The name a table gives `value` (every value of the enums has its row).
@@ -80,7 +81,9 @@ const std::vector<Param>& params() {
              "segment integration: ppi (partial pre-integration, Psi evaluated in the "
              "shader), table (Psi from a 512x512 table), preint (the classic pre-integration "
              "table over front scalar, back scalar and length, rebuilt when the transfer "
-             "function changes), linear (average tau)",
+             "function changes, its scalar axis through every breakpoint, one fetch per piece "
+             "between breakpoints), preint-whole (the table on a uniform axis, one fetch per "
+             "segment: faster, less exact on sharp transfer functions), linear (average tau)",
              kIntegrate, &HaptConfig::integration),
       choice("cull",
              "on leaves out, before sorting and drawing, cells whose scalar range has zero "

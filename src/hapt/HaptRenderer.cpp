@@ -20,6 +20,7 @@
 #include "hapt/CellProjection.h"
 #include "hapt/HaptDraw.h"
 #include "hapt/HaptVariant.h"
+#include "integration/PreintegrationTable.h"
 #include "render/Counters.h"
 #include "sort/Sorter.h"
 #include "stages/IntegrationTables.h"
@@ -158,10 +159,15 @@ double HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Fra
   // integration tables: the Ψ table made once, the pre-integration table per transfer function
   if (config.integration == HaptIntegration::PsiTable)
     glBindTextureUnit(binding::texPsi, tables.psi().id());
-  if (config.integration == HaptIntegration::Preint) {
-    const IntegrationTables::Preintegration table =
-        tables.preintegration(mesh, scene.array, scene.tf, stats, scene.interactive);
+  if (config.integration == HaptIntegration::Preint || config.integration == HaptIntegration::PreintWhole) {
+    const IntegrationTables::Preintegration table = tables.preintegration(
+        mesh, scene.array, scene.tf,
+        config.integration == HaptIntegration::Preint ? ppi::ScalarAxis::Adapted : ppi::ScalarAxis::Uniform, stats,
+        scene.interactive);
     glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(table.axes));
+    const int slots = ppi::PreintegrationTable::shaderKnotSlots(frame.variant.nodeCount);
+    const std::vector<glm::vec2> knots = table.table.shaderKnots(slots);
+    glProgramUniform2fv(program.id(), program.uniform("uPreintKnots"), slots, &knots[0].x);
     glBindTextureUnit(binding::texPreint, table.texture.id());
   }
 

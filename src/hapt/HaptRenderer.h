@@ -69,7 +69,11 @@ enum class HaptIntegration {
   PsiTable,  // partial pre-integration, Ψ from a 512² table texture (HAPT_PSI_TABLE)
   Linear,    // average τ over the piece (HAPT_INTEGRATE_LINEAR)
   Preint,    // the classic (s_f, s_b, l) pre-integration table of the scene's transfer
-             // function, one 3D fetch per segment (HAPT_PREINT_TABLE; integration/PreintegrationTable.h)
+             // function on its adapted scalar axis, one 3D fetch per piece between
+             // breakpoints (HAPT_PREINT_TABLE; integration/PreintegrationTable.h)
+  PreintWhole,  // the same table on the uniform scalar axis, one fetch per segment across
+                // breakpoints (HAPT_PREINT_TABLE HAPT_PREINT_WHOLE): faster, off by up to
+                // 3e-2 on a narrow transfer-function peak
 };
 
 // Where the cells are projected (`--projection`). Every path classifies the same way and

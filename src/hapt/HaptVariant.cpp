@@ -33,9 +33,10 @@ std::vector<std::string> variantDefines(const SceneVariant& variant, const HaptC
   if (exact) defines.push_back("HAPT_EXACT");
   if (config.integration == HaptIntegration::Linear) defines.push_back("HAPT_INTEGRATE_LINEAR");
   if (config.integration == HaptIntegration::PsiTable) defines.push_back("HAPT_PSI_TABLE");
-  if (config.integration == HaptIntegration::Preint) {
+  if (config.integration == HaptIntegration::Preint || config.integration == HaptIntegration::PreintWhole) {
     defines.push_back("HAPT_PREINT_TABLE");
     defines.push_back("HAPT_PREINT_AXIS 2");  // LengthAxis::Log, the table's default
+    if (config.integration == HaptIntegration::PreintWhole) defines.push_back("HAPT_PREINT_WHOLE");
   }
   if (config.constantFragment) defines.push_back("HAPT_CONSTANT_FRAGMENT");
   if (config.textureBuffers) defines.push_back("HAPT_TEXTURE_BUFFERS");

@@ -79,12 +79,65 @@ SegmentColor integratePieces(const std::vector<Piece>& pieces, double length) {
   return acc;
 }
 
+// The knots (s, a) of ScalarAxis::Adapted (PreintegrationTable.h), or the two of Uniform
+// when the breakpoints inside the range are too many for the samples or the shader.
+std::vector<glm::dvec2> scalarKnots(const TransferFunction& tf, double smin, double smax, int n, ScalarAxis axis) {
+  std::vector<double> x = {smin};
+  if (axis == ScalarAxis::Adapted)
+    for (const auto& node : tf.nodes())
+      if (node.x > smin && node.x < smax && node.x != x.back()) x.push_back(node.x);
+  x.push_back(smax);
+  const std::size_t m = x.size() - 1;  // intervals between knots
+  if (m - 1 > std::size_t(PreintegrationTable::kMaxInteriorKnots) || m > std::size_t(n - 1)) x = {smin, smax};
+  if (x.size() == 2) return {{smin, 0.0}, {smax, 1.0}};
+  // Each interval's share: a third by extent, a third by opacity change, a third by the
+  // colour change where the interval is not transparent (a term without any change drops).
+  std::vector<double> extent(m), opacity(m), colour(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double mid = 0.5 * (x[k] + x[k + 1]);
+    const glm::dvec4 a = valueOnPiece(tf, x[k], mid), b = valueOnPiece(tf, x[k + 1], mid);
+    extent[k] = x[k + 1] - x[k];
+    opacity[k] = std::abs(b.a - a.a);
+    colour[k] = a.a > 0.0 || b.a > 0.0 ? std::abs(b.r - a.r) + std::abs(b.g - a.g) + std::abs(b.b - a.b) : 0.0;
+  }
+  std::vector<double> share(m, 0.0);
+  int terms = 0;
+  for (const std::vector<double>* term : {&extent, &opacity, &colour}) {
+    double total = 0.0;
+    for (double v : *term) total += v;
+    if (!(total > 0.0)) continue;
+    ++terms;
+    for (std::size_t k = 0; k < m; ++k) share[k] += (*term)[k] / total;
+  }
+  // One sample interval each, the rest by share (largest remainder, ties to the lower k).
+  const int spare = n - 1 - int(m);
+  std::vector<int> intervals(m, 1);
+  std::vector<std::pair<double, std::size_t>> remainders;
+  int given = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double want = spare * share[k] / terms;
+    intervals[k] += int(want);
+    given += int(want);
+    remainders.push_back({want - std::floor(want), k});
+  }
+  std::stable_sort(remainders.begin(), remainders.end(), [](const auto& p, const auto& q) { return p.first > q.first; });
+  for (int i = 0; i < spare - given; ++i) ++intervals[remainders[std::size_t(i)].second];
+  std::vector<glm::dvec2> knots;
+  int at = 0;
+  for (std::size_t k = 0; k <= m; ++k) {
+    knots.push_back({x[k], double(at) / double(n - 1)});
+    if (k < m) at += intervals[k];
+  }
+  knots.back().y = 1.0;  // at == n − 1 here
+  return knots;
+}
+
 }  // namespace
 
 PreintegrationTable::PreintegrationTable(const TransferFunction& tf, double smin, double smax,
                                          double maxLength, PreintegrationTableConfig config)
     : n_(config.scalarSamples), nl_(config.lengthSamples), smin_(smin), smax_(smax),
-      maxLength_(maxLength), axis_(config.lengthAxis) {
+      maxLength_(maxLength), axis_(config.lengthAxis), scalarAxis_(config.scalarAxis) {
   const std::string where = "PreintegrationTable: ";
   if (!std::isfinite(smin) || !std::isfinite(smax) || !(smin < smax))
     throw Error(where + "scalar range [" + std::to_string(smin) + ", " + std::to_string(smax) +
@@ -100,10 +153,21 @@ PreintegrationTable::PreintegrationTable(const TransferFunction& tf, double smin
   }
 
   const auto start = std::chrono::steady_clock::now();
+  for (const auto& node : tf.nodes())
+    if (breakpoints_.empty() || node.x != breakpoints_.back()) breakpoints_.push_back(node.x);
+  knots_ = scalarKnots(tf, smin_, smax_, n_, scalarAxis_);
+  if (knots_.size() == 2) scalarAxis_ = ScalarAxis::Uniform;
+  samples_.resize(std::size_t(n_));
+  for (std::size_t k = 0; k + 1 < knots_.size(); ++k) {
+    const int i0 = int(std::lround(knots_[k].y * (n_ - 1))), i1 = int(std::lround(knots_[k + 1].y * (n_ - 1)));
+    for (int i = i0; i <= i1; ++i)  // knot k's own sample is its s exactly
+      samples_[std::size_t(i)] = i == i0   ? knots_[k].x
+                                 : i == i1 ? knots_[k + 1].x
+                                           : knots_[k].x + (knots_[k + 1].x - knots_[k].x) * double(i - i0) / double(i1 - i0);
+  }
   texels_.assign(std::size_t(n_) * std::size_t(n_) * std::size_t(nl_), glm::vec4(0.f));
   std::vector<double> lengths(static_cast<std::size_t>(nl_));
   for (int j = 0; j < nl_; ++j) lengths[std::size_t(j)] = axisToLength(double(j) / double(nl_ - 1));
-  const double ds = (smax_ - smin_) / double(n_ - 1);
   const int threads = config.threads > 0 ? config.threads : omp_get_max_threads();
   const int rows = n_ * n_;
   // One (s_front, s_back) pair per iteration, all lengths: rows cost differently (the
@@ -116,7 +180,7 @@ PreintegrationTable::PreintegrationTable(const TransferFunction& tf, double smin
 #pragma omp for schedule(dynamic, 16)
     for (int row = 0; row < rows; ++row) {
       const int iFront = row % n_, iBack = row / n_;
-      const double sf = smin_ + double(iFront) * ds, sb = smin_ + double(iBack) * ds;
+      const double sf = samples_[std::size_t(iFront)], sb = samples_[std::size_t(iBack)];
       if (fast) splitSegment(tf, sf, sb, cuts, pieces);
       for (int j = 1; j < nl_; ++j) {  // j = 0: length 0, transparent
         const double l = lengths[std::size_t(j)];
@@ -157,15 +221,37 @@ glm::vec4 PreintegrationTable::shaderAxes() const {
   return glm::vec4(float(smin_), float(1.0 / (smax_ - smin_)), float(k_), float(w));
 }
 
+double PreintegrationTable::scalarToAxis(double s) const {
+  if (!(s > smin_)) return 0.0;  // NaN too
+  if (s >= smax_) return 1.0;
+  const auto it = std::upper_bound(knots_.begin(), knots_.end(), s,
+                                   [](double v, const glm::dvec2& k) { return v < k.x; });
+  const glm::dvec2 &k0 = *(it - 1), &k1 = *it;
+  return k0.y + (k1.y - k0.y) * ((s - k0.x) / (k1.x - k0.x));
+}
+
+int PreintegrationTable::shaderKnotSlots(int nodeCount) {
+  return std::min(std::max(nodeCount, 0), kMaxInteriorKnots) + 2;
+}
+
+std::vector<glm::vec2> PreintegrationTable::shaderKnots(int slots) const {
+  if (slots < int(knots_.size()))
+    throw Error("PreintegrationTable: " + std::to_string(knots_.size()) + " scalar-axis knots do not fit " +
+                std::to_string(slots) + " shader slots");
+  std::vector<glm::vec2> out;
+  for (const glm::dvec2& k : knots_) out.emplace_back(float(k.x), float(k.y));
+  out.resize(std::size_t(slots), out.back());
+  return out;
+}
+
 SegmentColor PreintegrationTable::lookup(double sFront, double sBack, double length) const {
   // Continuous texel index in [0, size − 1] on each axis (texel centres at integers); NaN
   // reads the first texel.
   auto index = [](double v, int size) {
     return (v > 0.0 ? std::min(v, 1.0) : 0.0) * double(size - 1);
   };
-  const double scale = 1.0 / (smax_ - smin_);
-  const double x = index((sFront - smin_) * scale, n_);
-  const double y = index((sBack - smin_) * scale, n_);
+  const double x = index(scalarToAxis(sFront), n_);
+  const double y = index(scalarToAxis(sBack), n_);
   const double z = index(lengthToAxis(length), nl_);
   const int x0 = std::min(int(x), n_ - 2), y0 = std::min(int(y), n_ - 2),
             z0 = std::min(int(z), nl_ - 2);
@@ -181,6 +267,24 @@ SegmentColor PreintegrationTable::lookup(double sFront, double sBack, double len
   out.rgb = glm::dvec3(acc);
   out.alpha = acc.a;
   return out;
+}
+
+SegmentColor PreintegrationTable::integrate(double sFront, double sBack, double length) const {
+  if (sFront == sBack) return lookup(sFront, sBack, length);
+  const double lo = std::min(sFront, sBack), hi = std::max(sFront, sBack), perScalar = length / (hi - lo);
+  // The breakpoints strictly inside, in the direction of travel.
+  auto first = std::upper_bound(breakpoints_.begin(), breakpoints_.end(), lo);
+  auto last = std::lower_bound(breakpoints_.begin(), breakpoints_.end(), hi);
+  std::vector<double> cuts(first, last);
+  if (sFront > sBack) std::reverse(cuts.begin(), cuts.end());
+  cuts.push_back(sBack);
+  SegmentColor acc;
+  double s0 = sFront;
+  for (double s1 : cuts) {
+    acc = compositeUnder(acc, lookup(s0, s1, std::abs(s1 - s0) * perScalar));
+    s0 = s1;
+  }
+  return acc;
 }
 
 }  // namespace ptvr::ppi

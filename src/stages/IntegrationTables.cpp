@@ -50,7 +50,7 @@ const GLTexture& IntegrationTables::psi() {
 }
 
 bool IntegrationTables::PreintKey::operator==(const PreintKey& o) const {
-  return values == o.values && tf.unitDistance() == o.tf.unitDistance() && tf.nodes() == o.tf.nodes();
+  return values == o.values && axis == o.axis && tf.unitDistance() == o.tf.unitDistance() && tf.nodes() == o.tf.nodes();
 }
 
 void IntegrationTables::upload(const ppi::PreintegrationTable& t) {
@@ -68,9 +68,10 @@ void IntegrationTables::upload(const ppi::PreintegrationTable& t) {
 IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMesh& mesh,
                                                                     std::size_t array,
                                                                     const TransferFunction& tf,
-                                                                    FrameStats& stats, bool mayLag) {
-  const PreintKey key{valuesKey(mesh, array), tf};
-  if (preint_.holds(key)) return {preintTexture_, uploaded_->shaderAxes()};
+                                                                    ppi::ScalarAxis axis, FrameStats& stats,
+                                                                    bool mayLag) {
+  const PreintKey key{valuesKey(mesh, array), tf, axis};
+  if (preint_.holds(key)) return {preintTexture_, uploaded_->shaderAxes(), *uploaded_};
   // The data's range (clamping a scalar onto a narrower table would change the segment)
   // and the longest edge (the longest segment through any tet), here on the render
   // thread; the job gets copies of them and of the transfer function.
@@ -80,8 +81,10 @@ IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMes
   double smax = noValues ? 1.0 : double(range.hi);
   if (!(smax > smin)) smax = smin + 1.0;
   const double edge = std::max(longestEdge_.get(meshKey(mesh), [&] { return longestEdge(mesh); }), 1e-30);
-  const auto make = [tf, smin, smax, edge] {
-    return Table(std::make_shared<const ppi::PreintegrationTable>(tf, smin, smax, edge));
+  const auto make = [tf, smin, smax, edge, axis] {
+    ppi::PreintegrationTableConfig config;
+    config.scalarAxis = axis;
+    return Table(std::make_shared<const ppi::PreintegrationTable>(tf, smin, smax, edge, config));
   };
   const auto got = timePhase(stats, "preint table", [&] {
     const auto r = preint_.get(key, make, mayLag);
@@ -96,7 +99,7 @@ IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMes
                           std::to_string(table->scalarSamples()) + "x" + std::to_string(table->lengthSamples()) +
                           " RGBA32F rebuilt in " + std::to_string(table->buildSeconds()) + " s");
   }
-  return {preintTexture_, table->shaderAxes()};
+  return {preintTexture_, table->shaderAxes(), *table};
 }
 
 std::size_t IntegrationTables::bytes() const {

@@ -37,11 +37,12 @@ public:
   struct Preintegration {
     const GLTexture& texture;
     glm::vec4 axes;  // the uniform uPreintAxes (ppi::PreintegrationTable::shaderAxes)
+    const ppi::PreintegrationTable& table;  // for its scalar axis's knots (uPreintKnots)
   };
-  // The pre-integration table of `tf` for this mesh and array. A rebuild is timed as the
-  // phase "preint table" (stages/Phase.h) and named in a note.
+  // The pre-integration table of `tf` for this mesh and array, on scalar axis `axis`. A
+  // rebuild is timed as the phase "preint table" (stages/Phase.h) and named in a note.
   Preintegration preintegration(const TetMesh& mesh, std::size_t array, const TransferFunction& tf,
-                                FrameStats& stats, bool mayLag = false);
+                                ppi::ScalarAxis axis, FrameStats& stats, bool mayLag = false);
 
   // Storage this stage holds on the GPU, in bytes.
   std::size_t bytes() const;
@@ -50,6 +51,7 @@ private:
   struct PreintKey {
     ValuesKey values;
     TransferFunction tf;  // compared by nodes (x, rgb, opacity) and unit distance
+    ppi::ScalarAxis axis;
     bool operator==(const PreintKey& o) const;
   };
   using Table = std::shared_ptr<const ppi::PreintegrationTable>;

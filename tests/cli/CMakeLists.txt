@@ -33,7 +33,7 @@ ptvr_cli_error(param_of_another_renderer
   render meshes/post.vtk --renderer reference --interp hapt -o ${PTVR_TEST_OUTPUT}/x.png)
 add_test(NAME cli.render.help_lists_params COMMAND ptvr render --help)
 set_tests_properties(cli.render.help_lists_params PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
-  "--interp exact\\|hapt[\n ]+hapt: how the thick vertex[^\n]*\\(default exact\\)\n.*--integrate ppi\\|table\\|preint\\|linear[\n ]+hapt: segment integration[^\n]*\\(default ppi\\)\n.*--cull on\\|off[\n ]+hapt: on leaves out[^\n]*\\(default on\\)\n")
+  "--interp exact\\|hapt[\n ]+hapt: how the thick vertex[^\n]*\\(default exact\\)\n.*--integrate ppi\\|table\\|preint\\|preint-whole\\|linear[\n ]+hapt: segment integration[^\n]*\\(default ppi\\)\n.*--cull on\\|off[\n ]+hapt: on leaves out[^\n]*\\(default on\\)\n")
 ptvr_cli_error(convert_needs_vtu "must end in .vtu" convert meshes/post.vtk ${PTVR_TEST_OUTPUT}/x.vtk)
 
 # `ptvr info` prints the right counts for every mesh in the shared folder.

@@ -32,7 +32,7 @@ TEST(HaptParamsTest, DeclaresInterpIntegrateCull) {
             (std::vector<std::string>{"interp", "integrate", "cull", "projection"}));
   EXPECT_EQ(findParam(haptParams(), "interp")->values, (std::vector<std::string>{"exact", "hapt"}));
   EXPECT_EQ(findParam(haptParams(), "integrate")->values,
-            (std::vector<std::string>{"ppi", "table", "preint", "linear"}));
+            (std::vector<std::string>{"ppi", "table", "preint", "preint-whole", "linear"}));
   EXPECT_EQ(findParam(haptParams(), "cull")->values, (std::vector<std::string>{"on", "off"}));
   EXPECT_NO_THROW(checkDeclaration("hapt", haptParams()));
 }
@@ -53,6 +53,7 @@ TEST(HaptParamsTest, EveryValueSetsItsOwnConfiguration) {
   EXPECT_EQ(parsed("integrate", "ppi").integration, HaptIntegration::Ppi);
   EXPECT_EQ(parsed("integrate", "table").integration, HaptIntegration::PsiTable);
   EXPECT_EQ(parsed("integrate", "preint").integration, HaptIntegration::Preint);
+  EXPECT_EQ(parsed("integrate", "preint-whole").integration, HaptIntegration::PreintWhole);
   EXPECT_EQ(parsed("integrate", "linear").integration, HaptIntegration::Linear);
   EXPECT_TRUE(parsed("cull", "on").cull);
   EXPECT_FALSE(parsed("cull", "off").cull);
@@ -88,7 +89,7 @@ TEST(HaptParamsTest, UnknownKeyOrValueListsTheValidOnes) {
     (void)parsed("integrate", "simpson");
     FAIL() << "expected an Error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--integrate: unknown value 'simpson'; valid: ppi, table, preint, linear "
+    EXPECT_STREQ(e.what(), "--integrate: unknown value 'simpson'; valid: ppi, table, preint, preint-whole, linear "
                            "(renderer 'hapt')");
   }
   try {

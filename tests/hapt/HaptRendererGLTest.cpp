@@ -235,7 +235,7 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
     const ImageRGBA want = parallel ? ReferenceRenderer(RendererOptions{}).render(scene, stats) : ref;
     for (HaptIntegration integration :
          {HaptIntegration::Ppi, HaptIntegration::PsiTable, HaptIntegration::Linear,
-          HaptIntegration::Preint}) {
+          HaptIntegration::Preint, HaptIntegration::PreintWhole}) {
       HaptRenderer renderer({.backend = GetParam(), .integration = integration});
       const ImageRGBA got = renderer.render(scene, stats);
       double sum = 0, maxAbs = 0;
@@ -256,8 +256,14 @@ TEST_P(HaptRendererGLTest, BreakpointsInsideCellsMatchReference) {
         EXPECT_LT(maxAbs, 3e-3);
       }
       if (integration == HaptIntegration::Preint) {
-        // the 128×128×64 table's interpolation error across this narrow τ = 12 peak
-        // (measured RMSE 3.4e-4, max 5.3e-3; PreintegrationTableTest has the table alone)
+        // the 128×128×64 table's interpolation error across this narrow τ = 12 peak, on
+        // the adapted scalar axis read piece by piece (measured RMSE 4.2e-5, max 2.7e-4;
+        // preint-whole, the uniform axis in one lookup: RMSE 3.4e-4, max 5.3e-3;
+        // PreintegrationTableTest has the table alone)
+        EXPECT_LT(rmse, 1e-4);
+        EXPECT_LT(maxAbs, 1e-3);
+      }
+      if (integration == HaptIntegration::PreintWhole) {  // the uniform axis, one fetch
         EXPECT_LT(rmse, 1e-3);
         EXPECT_LT(maxAbs, 1.5e-2);
       }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "../gl/GLTestFixture.h"
@@ -50,8 +51,9 @@ const char* axisDefine(ppi::LengthAxis axis) {
   return "";
 }
 
-Program buildTestProgram(ppi::LengthAxis axis) {
-  return Program::build({.vertex = kTestShaderName, .defines = {axisDefine(axis)},
+Program buildTestProgram(ppi::LengthAxis axis, int nodeCount) {
+  return Program::build({.vertex = kTestShaderName,
+                         .defines = {axisDefine(axis), "HAPT_NODE_COUNT " + std::to_string(nodeCount)},
                          .reader = test::inlineShaderReader(kTestShaderName, kTestShader)});
 }
 
@@ -70,13 +72,17 @@ GLTexture uploadTable(const ppi::PreintegrationTable& t, GLenum internalFormat) 
 
 class PreintegrationTableGLTest : public BackendGLTest {
 protected:
-  std::vector<glm::vec4> run(const ppi::PreintegrationTable& t, GLenum internalFormat,
+  // `nodeCount`: the transfer function's, as HAPT_NODE_COUNT is in the renderer.
+  std::vector<glm::vec4> run(const ppi::PreintegrationTable& t, int nodeCount, GLenum internalFormat,
                              const std::vector<glm::vec4>& inputs) {
-    Program program = buildTestProgram(t.lengthAxis());
+    Program program = buildTestProgram(t.lengthAxis(), nodeCount);
     program.use();
     const glm::vec4 axes = t.shaderAxes();
     glProgramUniform4f(program.id(), program.uniform("uPreintAxes"), axes.x, axes.y, axes.z,
                        axes.w);
+    const int slots = ppi::PreintegrationTable::shaderKnotSlots(nodeCount);
+    const std::vector<glm::vec2> knots = t.shaderKnots(slots);
+    glProgramUniform2fv(program.id(), program.uniform("uPreintKnots"), slots, &knots[0].x);
     GLTexture tex = uploadTable(t, internalFormat);
     glBindTextureUnit(binding::texPreint, tex.id());
     return test::runVertexKernel(inputs, inputs.size());
@@ -92,8 +98,11 @@ std::vector<glm::vec4> makeInputs(const ppi::PreintegrationTable& t) {
   for (int j = 0; j < nl; j += 3)
     for (int b = 0; b < n; b += 5)
       for (int f = 0; f < n; f += 5)
-        in.emplace_back(float(lo + (hi - lo) * f / (n - 1)), float(lo + (hi - lo) * b / (n - 1)),
+        in.emplace_back(float(t.scalarSample(f)), float(t.scalarSample(b)),
                         float(t.axisToLength(double(j) / (nl - 1))), 0.f);
+  // every knot (a breakpoint: the adapted axis puts it on a sample) against every other
+  for (const glm::dvec2& kf : t.knots())
+    for (const glm::dvec2& kb : t.knots()) in.emplace_back(float(kf.x), float(kb.x), float(0.3 * t.maxLength()), 0.f);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> s(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo)),
       u(0.0, 1.0);
@@ -115,7 +124,7 @@ TEST_P(PreintegrationTableGLTest, GlslMatchesCppLookup) {
                                        {.scalarSamples = 64, .lengthSamples = 32, .lengthAxis = axis});
       const std::vector<glm::vec4> in = makeInputs(t);
       for (GLenum format : {GLenum(GL_RGBA32F), GLenum(GL_RGBA16F)}) {
-        const std::vector<glm::vec4> r = run(t, format, in);
+        const std::vector<glm::vec4> r = run(t, int(tf.nodes().size()), format, in);
         double worstVsCpp = 0, worstVsExact = 0, worstCppVsExact = 0;
         for (std::size_t i = 0; i < in.size(); ++i) {
           // the C++ lookup on the same float inputs the shader saw
@@ -160,7 +169,7 @@ TEST_P(PreintegrationTableGLTest, LookupCostPerFormat) {
   for (auto& v : in) v = glm::vec4(u(rng), u(rng), 8.f * u(rng) * u(rng), 0.f);
   for (GLenum format : {GLenum(GL_RGBA32F), GLenum(GL_RGBA16F), GLenum(GL_RGBA32F), GLenum(GL_RGBA16F)}) {
     const auto start = std::chrono::steady_clock::now();
-    run(t, format, in);
+    run(t, int(tf.nodes().size()), format, in);
     std::printf("%s: 1M lookups (upload, draw, readback) %.1f ms\n",
                 format == GL_RGBA16F ? "RGBA16F" : "RGBA32F",
                 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -28,8 +28,13 @@ enum class LengthDistribution {
   Short,    // l log-uniform in [1e-3·L, L]: most segments in a fine mesh are short
 };
 
+enum class Read {
+  Lookup,     // one trilinear lookup per segment
+  Integrate,  // split at the breakpoints, a lookup per piece (what hapt.frag does)
+};
+
 ErrorStats lookupError(const PreintegrationTable& table, const TransferFunction& tf, int samples,
-                       LengthDistribution lengths, unsigned seed = 7) {
+                       LengthDistribution lengths, Read read = Read::Integrate, unsigned seed = 7) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> s(table.scalarMin(), table.scalarMax()), u(0.0, 1.0);
   ErrorStats e;
@@ -40,7 +45,7 @@ ErrorStats lookupError(const PreintegrationTable& table, const TransferFunction&
                          ? u(rng) * table.maxLength()
                          : table.maxLength() * std::pow(10.0, -3.0 * u(rng));
     const SegmentColor exact = integrateSegment(tf, sf, sb, l);
-    const SegmentColor got = table.lookup(sf, sb, l);
+    const SegmentColor got = read == Read::Lookup ? table.lookup(sf, sb, l) : table.integrate(sf, sb, l);
     for (int c = 0; c < 4; ++c) {
       const double d = c < 3 ? got.rgb[c] - exact.rgb[c] : got.alpha - exact.alpha;
       e.max = std::max(e.max, std::abs(d));
@@ -90,7 +95,7 @@ TEST(PreintegrationTable, TexelsAreTheExactSegmentIntegrals) {
       EXPECT_NEAR(t.lengthToAxis(l), j / 8.0, 1e-12) << axisName(axis);
       for (int b = 0; b < 17; ++b)
         for (int f = 0; f < 17; ++f) {
-          const double sf = -0.1 + f * 1.2 / 16, sb = -0.1 + b * 1.2 / 16;
+          const double sf = t.scalarSample(f), sb = t.scalarSample(b);
           const SegmentColor exact = integrateSegment(tf, sf, sb, l);
           const glm::vec4 texel = t.at(f, b, j);
           ASSERT_NEAR(texel.a, exact.alpha, 1e-6) << f << " " << b << " " << j;
@@ -164,31 +169,101 @@ TEST(PreintegrationTable, ZeroOpacityMakesTheLogAxisLinear) {
 // (smooth: 4 colour pieces, opacity ramp 0..0.5) and the narrow peak (opacity 0 → 1 → 0
 // over 0.55..0.65). L is chosen so that τ_max·L = 8: thick cells saturate. Tolerances are
 // those measured at 128×128×64 with some margin; the printout is the error-vs-size table.
+// The adapted scalar axis read as hapt.frag reads it (split at the breakpoints), and, for
+// comparison, the uniform axis read with one lookup per segment (hapt before the adapted
+// axis) and each change alone.
 struct Case {
   const char* preset;
   double maxLength;
   int n, nl;
   LengthAxis axis;
+  ScalarAxis scalar;
+  Read read;
   double maxTol, rmsTol;  // uniform lengths
 };
 
+const char* readName(ScalarAxis a, Read r) {
+  return a == ScalarAxis::Adapted ? (r == Read::Integrate ? "adapted, split" : "adapted, one lookup")
+                                  : (r == Read::Integrate ? "uniform, split" : "uniform, one lookup");
+}
+
 TEST(PreintegrationTable, LookupErrorAgainstExactIntegral) {
   const Case cases[] = {
-      {"default", 16.0, 128, 64, LengthAxis::Log, 4e-3, 1e-4},
-      {"peak", 8.0, 128, 64, LengthAxis::Log, 5e-2, 1.5e-3},
+      // measured: max 2.1e-4, RMS 2.6e-5; max 1.0e-3, RMS 2.0e-5
+      {"default", 16.0, 128, 64, LengthAxis::Log, ScalarAxis::Adapted, Read::Integrate, 4e-4, 4e-5},
+      {"peak", 8.0, 128, 64, LengthAxis::Log, ScalarAxis::Adapted, Read::Integrate, 2e-3, 4e-5},
+      // measured: max 2.3e-3, RMS 5.3e-5; max 3.1e-2, RMS 6.7e-4
+      {"default", 16.0, 128, 64, LengthAxis::Log, ScalarAxis::Uniform, Read::Lookup, 4e-3, 1e-4},
+      {"peak", 8.0, 128, 64, LengthAxis::Log, ScalarAxis::Uniform, Read::Lookup, 5e-2, 1.5e-3},
+      // each change alone: max 2.6e-2 and 7.5e-2 on the peak
+      {"peak", 8.0, 128, 64, LengthAxis::Log, ScalarAxis::Uniform, Read::Integrate, 5e-2, 1.5e-3},
+      {"peak", 8.0, 128, 64, LengthAxis::Log, ScalarAxis::Adapted, Read::Lookup, 1.2e-1, 2e-3},
   };
+  double adapted[2] = {0, 0}, uniform[2] = {0, 0};
   for (const Case& c : cases) {
     const TransferFunction tf = loadTransferFunction(c.preset);
     const PreintegrationTable t(tf, 0.0, 1.0, c.maxLength,
-                                {.scalarSamples = c.n, .lengthSamples = c.nl, .lengthAxis = c.axis});
-    const ErrorStats uniform = lookupError(t, tf, 20000, LengthDistribution::Uniform);
-    const ErrorStats shortSegs = lookupError(t, tf, 20000, LengthDistribution::Short);
-    std::printf("%-8s %3dx%3dx%2d %-6s build %.3f s: uniform l max %.2e rms %.2e | short l max "
-                "%.2e rms %.2e\n", c.preset, c.n, c.n, c.nl, axisName(c.axis), t.buildSeconds(),
-                uniform.max, uniform.rms, shortSegs.max, shortSegs.rms);
-    EXPECT_LT(uniform.max, c.maxTol) << c.preset;
-    EXPECT_LT(uniform.rms, c.rmsTol) << c.preset;
+                                {.scalarSamples = c.n, .lengthSamples = c.nl, .lengthAxis = c.axis,
+                                 .scalarAxis = c.scalar});
+    const ErrorStats all = lookupError(t, tf, 20000, LengthDistribution::Uniform, c.read);
+    const ErrorStats shortSegs = lookupError(t, tf, 20000, LengthDistribution::Short, c.read);
+    std::printf("%-8s %3dx%3dx%2d %-6s %-19s build %.3f s: uniform l max %.2e rms %.2e | short l max "
+                "%.2e rms %.2e\n", c.preset, c.n, c.n, c.nl, axisName(c.axis), readName(c.scalar, c.read),
+                t.buildSeconds(), all.max, all.rms, shortSegs.max, shortSegs.rms);
+    EXPECT_LT(all.max, c.maxTol) << c.preset << " " << readName(c.scalar, c.read);
+    EXPECT_LT(all.rms, c.rmsTol) << c.preset << " " << readName(c.scalar, c.read);
+    const int k = std::string(c.preset) == "peak";
+    if (c.scalar == ScalarAxis::Adapted && c.read == Read::Integrate) adapted[k] = all.max;
+    if (c.scalar == ScalarAxis::Uniform && c.read == Read::Lookup) uniform[k] = all.max;
   }
+  // What the adapted axis is for: on the narrow peak, an order of magnitude.
+  EXPECT_LT(adapted[1] * 10, uniform[1]);
+  EXPECT_LT(adapted[0] * 4, uniform[0]);
+}
+
+// The adapted axis: every breakpoint inside the range is a knot on a sample of its own,
+// read back exactly; the knots increase; a(s) is continuous and increasing; too many
+// breakpoints for the samples (or the shader) fall back to the uniform axis.
+TEST(PreintegrationTable, AdaptedAxisPutsEveryBreakpointOnASample) {
+  const TransferFunction tf = loadTransferFunction("peak");
+  const PreintegrationTable t(tf, 0.0, 1.0, 1.0, {.scalarSamples = 33, .lengthSamples = 4});
+  ASSERT_EQ(t.scalarAxis(), ScalarAxis::Adapted);
+  const auto& knots = t.knots();
+  ASSERT_EQ(knots.size(), 5u);  // 0, 0.55, 0.6, 0.65, 1
+  EXPECT_EQ(knots.front(), glm::dvec2(0.0, 0.0));
+  EXPECT_EQ(knots.back(), glm::dvec2(1.0, 1.0));
+  for (std::size_t k = 0; k < knots.size(); ++k) {
+    const double i = knots[k].y * 32;
+    EXPECT_EQ(i, std::round(i)) << "knot " << k << " between samples";
+    EXPECT_EQ(t.scalarSample(int(std::round(i))), knots[k].x) << "knot " << k;
+    EXPECT_EQ(t.scalarToAxis(knots[k].x), knots[k].y) << "knot " << k;
+    if (k > 0) EXPECT_GT(knots[k].y, knots[k - 1].y);
+  }
+  // The peak's two pieces (0.1 of the range) hold more than half of the samples.
+  EXPECT_GT(knots[3].y - knots[1].y, 0.5);
+  for (int i = 1; i < 33; ++i) EXPECT_GT(t.scalarSample(i), t.scalarSample(i - 1));
+  double previous = -1;
+  for (double s = -0.5; s <= 1.5; s += 1e-3) {
+    const double a = t.scalarToAxis(s);
+    EXPECT_GE(a, previous);
+    EXPECT_NEAR(a, previous < 0 ? a : previous, 0.05) << "a jump at " << s;
+    previous = a;
+  }
+  EXPECT_EQ(t.scalarToAxis(std::nan("")), 0.0);
+  // The shader's slots: padded with the last knot; too few slots is an error.
+  const std::vector<glm::vec2> slots = t.shaderKnots(PreintegrationTable::shaderKnotSlots(5));
+  ASSERT_EQ(slots.size(), 7u);
+  EXPECT_EQ(slots[4], glm::vec2(1.f, 1.f));
+  EXPECT_EQ(slots[6], glm::vec2(1.f, 1.f));
+  EXPECT_THROW((void)t.shaderKnots(4), Error);
+  // More intervals than samples: the uniform axis.
+  const PreintegrationTable few(tf, 0.0, 1.0, 1.0, {.scalarSamples = 4, .lengthSamples = 4});
+  EXPECT_EQ(few.scalarAxis(), ScalarAxis::Uniform);
+  EXPECT_EQ(few.knots().size(), 2u);
+  EXPECT_DOUBLE_EQ(few.scalarSample(1), 1.0 / 3.0);
+  // Breakpoints outside the range do not count; a range inside one piece is uniform.
+  const PreintegrationTable inside(tf, 0.56, 0.59, 1.0, {.scalarSamples = 16, .lengthSamples = 4});
+  EXPECT_EQ(inside.knots().size(), 2u);
 }
 
 // The error-vs-size sweep and build timings behind the figures in the report. Several

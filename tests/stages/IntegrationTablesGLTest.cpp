@@ -46,7 +46,7 @@ TEST_P(IntegrationTablesGLTest, ThePreintegrationTableIsRebuiltOnlyWhenItsInputs
   TetMesh mesh = test::unitCube(2);
   IntegrationTables tables(kOwner);
   auto table = [&](const TransferFunction& tf, FrameStats& stats) {
-    return tables.preintegration(mesh, 0, tf, stats);
+    return tables.preintegration(mesh, 0, tf, ppi::ScalarAxis::Adapted, stats);
   };
   const TransferFunction tf = test::slabTf();
   FrameStats first, again, recoloured, newValues;
@@ -79,6 +79,13 @@ TEST_P(IntegrationTablesGLTest, ThePreintegrationTableIsRebuiltOnlyWhenItsInputs
   const auto b = table(test::slabTf(1.0, {1, 0, 0}), newValues);
   EXPECT_TRUE(rebuilt(newValues));
   EXPECT_EQ(b.texture.id(), texture);  // refilled, not remade
+  EXPECT_EQ(b.table.knots(), ppi::PreintegrationTable(test::slabTf(1.0, {1, 0, 0}), range.lo, range.hi, longest)
+                                 .knots());  // the knots the shader gets
+  // the scalar axis is in the key: preint-whole's uniform axis is another table
+  FrameStats uniform;
+  const auto c = tables.preintegration(mesh, 0, test::slabTf(1.0, {1, 0, 0}), ppi::ScalarAxis::Uniform, uniform);
+  EXPECT_TRUE(rebuilt(uniform));
+  EXPECT_EQ(c.table.knots().size(), 2u);
 }
 
 // A frame of an interaction (mayLag) after a build slower than a frame: it draws with the
@@ -89,7 +96,7 @@ TEST_P(IntegrationTablesGLTest, AFrameThatMayLagDrawsWithTheLastTableWhileTheNex
   IntegrationTables tables(kOwner);
   const TransferFunction tf = test::slabTf(), red = test::slabTf(1.0, {1, 0, 0});
   FrameStats first, lagging, exact;
-  const auto a = tables.preintegration(mesh, 0, tf, first, /*mayLag=*/true);  // nothing yet: built here
+  const auto a = tables.preintegration(mesh, 0, tf, ppi::ScalarAxis::Adapted, first, /*mayLag=*/true);  // nothing yet: built here
   double seconds = 0;
   for (const auto& [name, s] : first.phases)
     if (name == "preint table") seconds = s;
@@ -109,11 +116,11 @@ TEST_P(IntegrationTablesGLTest, AFrameThatMayLagDrawsWithTheLastTableWhileTheNex
   const std::size_t n = old.texels().size();
   EXPECT_EQ(texels(a, n), old.texels());
 
-  const auto b = tables.preintegration(mesh, 0, red, lagging, /*mayLag=*/true);
+  const auto b = tables.preintegration(mesh, 0, red, ppi::ScalarAxis::Adapted, lagging, /*mayLag=*/true);
   EXPECT_EQ(test::counter(lagging, counter::kTfTablesPending), 1.0);
   EXPECT_EQ(texels(b, n), old.texels());  // the last table, while the red one builds
 
-  const auto c = tables.preintegration(mesh, 0, red, exact, /*mayLag=*/false);
+  const auto c = tables.preintegration(mesh, 0, red, ppi::ScalarAxis::Adapted, exact, /*mayLag=*/false);
   for (const auto& [name, value] : exact.counters) EXPECT_NE(name, counter::kTfTablesPending);
   EXPECT_EQ(texels(c, n), now.texels());
 }
