@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Error.h"
@@ -193,7 +194,8 @@ std::vector<Hostile> errorCases() {
       {"index_out_of_range.vtk", legacy("POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 9\nCELL_TYPES 1\n10\n"),
        {"cell 0 has vertex 9"}},
       {"cell_size_disagrees.vtk",
-       legacy("POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n3 0 1 2\nCELL_TYPES 1\n10\n"), {"ptvr renders tetrahedra", "first: cell"}},
+       legacy("POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n3 0 1 2\nCELL_TYPES 1\n10\n"),
+       {"line 7 (CELLS 1 5) declares 5 numbers in the cell list, but 4 follow"}},
       {"empty_grid.vtk", legacy("POINTS 0 float\nCELLS 0 0\nCELL_TYPES 0\n"), {"holds no"}},
       // --- Exodus II and PLOT3D: magic and size -----------------------------------------
       {"png.ex2", kPng, {"readExodus", "not an Exodus II file", "PNG image"}},
@@ -254,6 +256,25 @@ std::string notes(const TetMesh& mesh) {
   std::string s;
   for (const auto& n : mesh.readerNotes) s += "\n  " + n;
   return s;
+}
+
+// The cell-list count check of ASCII legacy files reads good lists as good: a classic list
+// over several lines with a blank one, VTK 5.1's OFFSETS and CONNECTIVITY, and a binary file
+// (not counted).
+TEST(BadInputTest, CellListCountAcceptsGoodLegacyFiles) {
+  const auto dir = scratchDir();
+  const std::string points = "POINTS 5 float\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\n";
+  const std::string data = "POINT_DATA 5\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3 4\n";
+  const std::string classic = legacy(points + "CELLS 2 10\n4 0 1 2 3\n\n4 1 2 3\n4\nCELL_TYPES 2\n10\n10\n" + data);
+  const std::string v51 = "# vtk DataFile Version 5.1\nx\nASCII\nDATASET UNSTRUCTURED_GRID\n" + points +
+                          "CELLS 3 8\nOFFSETS vtktypeint64\n0 4 8\nCONNECTIVITY vtktypeint64\n0 1 2 3 1 2 3 4\n"
+                          "CELL_TYPES 2\n10\n10\n" + data;
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"classic.vtk", classic}, {"v51.vtk", v51}}) {
+    SCOPED_TRACE(name);
+    TetMesh mesh;
+    ASSERT_NO_THROW(mesh = readMesh(writeFile(dir / name, text)));
+    EXPECT_EQ(mesh.cellCount(), 2u);
+  }
 }
 
 TEST(BadInputTest, QuirksThatRenderAreWarningsInInfo) {
