@@ -12,6 +12,12 @@
 #define PTVR_BINDING_SSBO_COUNTERS 6    // per-frame counters (classes, triangles)
 #define PTVR_BINDING_SSBO_GRADIENTS 7   // scalar gradient per vertex, vec4 (iso-surface normals)
 #define PTVR_BINDING_SSBO_CELL_RECORDS 8  // projected cells in drawing order (hapt_records.glsl)
+#define PTVR_BINDING_SSBO_RAYS 9        // raycast: per pixel its ray in the walk's space
+#define PTVR_BINDING_SSBO_ENTRIES 10    // raycast: per pixel the range of its boundary entries
+#define PTVR_BINDING_SSBO_ENTRY_LIST 11 // raycast: the entries (triangle, t), sorted by t per pixel
+#define PTVR_BINDING_SSBO_IMAGE 12      // raycast: premultiplied colour per pixel
+#define PTVR_BINDING_SSBO_VISIBLE 13    // raycast: one byte per cell, nonzero where it can contribute
+#define PTVR_BINDING_SSBO_BOUNDARY 14   // raycast: the boundary triangles, their cells and slots
 
 // Uniform buffers (layout(std140, binding = ...) uniform)
 #define PTVR_BINDING_UBO_FRAME 0        // camera matrices, viewport, per-frame constants

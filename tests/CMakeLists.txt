@@ -8,14 +8,15 @@ file(MAKE_DIRECTORY "${PTVR_TEST_OUTPUT}")
 
 # ptvr_add_test(<name> LABELS <l>... SOURCES <s>... LIBS <l>...)
 function(ptvr_add_test name)
-  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main ptvr_warnings)
   target_compile_definitions(${name} PRIVATE
     PTVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PTVR_SHARED_MESHES="${PTVR_SHARED_MESHES}"
     PTVR_TEST_OUTPUT="${PTVR_TEST_OUTPUT}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # PREFIX: for a second build of the same sources (its test names would repeat).
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}")
 endfunction()
 
 # ptvr_cli_error(<name> <regex> <ptvr arguments>...): `ptvr <arguments>` must fail with a

@@ -4,7 +4,8 @@
 #   tools/check-layers.sh [repository root]     (CTest: layers.includes, label cpu)
 #   tools/check-layers.sh --self-test           (CTest: layers.self_test: it does find them)
 #
-# A module is a folder under src/ (src/core, src/io, ...), or sort/ and sort/gl. For every
+# A module is a folder under src/ (src/core, src/io, ...), or sort/ and sort/gl, or
+# src/raycast/gl. For every
 # `#include "X/..."` in a module's files, X's module must be the module itself or one in a
 # lower layer (peers in one layer include none of each other). GL-free modules include no
 # GL module and no GL headers, whatever their layer; core includes no parser or file
@@ -48,14 +49,16 @@ LAYERS=(
   "stages scene"
   "reference hapt"
   "raycast"
+  "raycast/gl"
   "renderers"
   "play mpi"
   "bench viewer"
   "cli python"
 )
-# Files whose module is not their folder's (none today; "path module" per line).
-FILE_MODULES=()
-GL_MODULES="gl sort/gl"
+# Files whose module is not their folder's ("path module" per line): the raycast renderer
+# ties the GL-free CPU walk to its GL compute backend (raycast/gl).
+FILE_MODULES=("src/raycast/RaycastRenderer.cpp raycast/gl")
+GL_MODULES="gl sort/gl raycast/gl"
 GL_FREE="core io image culling integration sort bricks render scene reference raycast play bench"
 GL_HEADERS='<(GL|EGL|GLES[0-9]*|GLFW|KHR)/|<(GL/)?osmesa\.h>'
 CORE_FORBIDDEN='<(nlohmann|vtk|CLI|OpenEXR|png|imgui)[/.]|"ptvr_(presets|shaders)\.h"'
@@ -75,6 +78,7 @@ moduleOfFile() {
   case $f in
     sort/gl/*) echo sort/gl ;;
     sort/*) echo sort ;;
+    src/raycast/gl/*) echo raycast/gl ;;
     src/*/*) f=${f#src/}; echo "${f%%/*}" ;;
     *) echo "" ;;
   esac
@@ -85,6 +89,7 @@ moduleOfInclude() {
   local inc=$1 top=${1%%/*}
   [[ $inc == */* ]] || { echo ""; return; }
   if [[ $inc == sort/gl/* ]]; then echo sort/gl; return; fi
+  if [[ $inc == raycast/gl/* ]]; then echo raycast/gl; return; fi
   if [[ -n ${rank[$top]:-} ]]; then echo "$top"; else echo ""; fi
 }
 

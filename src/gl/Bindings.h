@@ -15,6 +15,12 @@ namespace ptvr::binding {
   X(SSBO_COUNTERS, ssboCounters, 6)       \
   X(SSBO_GRADIENTS, ssboGradients, 7)     \
   X(SSBO_CELL_RECORDS, ssboCellRecords, 8) \
+  X(SSBO_RAYS, ssboRays, 9)               \
+  X(SSBO_ENTRIES, ssboEntries, 10)        \
+  X(SSBO_ENTRY_LIST, ssboEntryList, 11)   \
+  X(SSBO_IMAGE, ssboImage, 12)            \
+  X(SSBO_VISIBLE, ssboVisible, 13)        \
+  X(SSBO_BOUNDARY, ssboBoundary, 14)      \
   X(UBO_FRAME, uboFrame, 0)               \
   X(UBO_PARAMS, uboParams, 1)             \
   X(UBO_ISO, uboIso, 2)                   \

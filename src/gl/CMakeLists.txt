@@ -19,7 +19,7 @@ file(CONFIGURE OUTPUT "${ptvr_gl_generated}/gl/GLNames.h" CONTENT "${ptvr_gl_nam
 
 add_library(ptvr_gl STATIC
   GL.cpp Requirements.cpp Context.cpp EglContext.cpp Debug.cpp ShaderSource.cpp Program.cpp
-  FloatFramebuffer.cpp BufferLimits.cpp)
+  FloatFramebuffer.cpp BufferLimits.cpp DeviceProbe.cpp)
 target_include_directories(ptvr_gl PUBLIC "${PROJECT_SOURCE_DIR}/src" "${ptvr_gl_generated}")
 target_link_libraries(ptvr_gl PUBLIC ptvr_core glm::glm PRIVATE ptvr_warnings ptvr_shaders
   PkgConfig::EGL)

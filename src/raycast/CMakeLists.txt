@@ -1,15 +1,16 @@
 # VF-Ray: the visible-face driven ray caster (Maximo 2010). The CPU backend is GL-free:
-# the float walk mesh, Embree boundary entries, the walk and its integration.
+# the float walk mesh, Embree boundary entries, the walk and its integration; the GL
+# compute backend (GlWalk, --device gpu) shares hapt's stages and shaders.
 find_package(embree 3 REQUIRED)
 # xsimd is header-only: its include folder only (Debian's target also links an "xtl"
 # library that does not exist).
 find_package(xsimd REQUIRED)
 add_library(ptvr_raycast STATIC WalkMesh.cpp BoundaryEntries.cpp FloatTransfer.cpp RayWalk.cpp PacketWalk.cpp
   PacketStepOmp.cpp PacketStepSse2.cpp PacketStepAvx2.cpp
-  RaycastRenderer.cpp RaycastParams.cpp)
+  RaycastRenderer.cpp RaycastParams.cpp gl/GlWalk.cpp)
 target_include_directories(ptvr_raycast PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(ptvr_raycast PUBLIC ptvr_render PRIVATE ptvr_core ptvr_reference
-  ptvr_culling ptvr_integration embree OpenMP::OpenMP_CXX ptvr_warnings)
+  ptvr_culling ptvr_integration ptvr_gl ptvr_stages embree OpenMP::OpenMP_CXX ptvr_warnings)
 target_include_directories(ptvr_raycast SYSTEM PRIVATE
   $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 # Watertightness: every edge test must round the same way in every cell and lane (no

@@ -3,6 +3,7 @@
 // max-opacity), declared once beside their parse into RaycastConfig, as hapt/HaptParams.
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "render/Renderer.h"
 #include "render/RendererParams.h"
@@ -10,7 +11,9 @@
 namespace ptvr {
 
 enum class RaycastDevice {
-  Cpu,  // OpenMP threads over 16×16 tiles, the float walk of raycast/RayWalk.h
+  Cpu,   // OpenMP threads over 16×16 tiles, the float walk of raycast/RayWalk.h
+  Gpu,   // GL compute, shaders/raycast_walk.comp (raycast/GlWalk.h)
+  Auto,  // cpu where GL is a software rasterizer or absent (measured: bench/README.md), else gpu
 };
 
 enum class RaycastKernel { Best, Avx2, Sse2, OmpSimd, OneRay };
@@ -24,6 +27,8 @@ struct RaycastConfig {
   // (bench/README.md, "raycast").
   float maxOpacity = 0.999f;
   int threads = 0;  // 0 = OpenMP default
+  std::string backend = "egl";  // the GL backend of --device gpu
+  bool debug = false;           // KHR_debug output for that context
   // How rays are walked, to measure the kernels against each other (ptvr_raycast_bench):
   // Best, Avx2, Sse2, OmpSimd: in SIMD packets of 8 (raycast/PacketWalk.h) with that step
   // kernel; OneRay: one ray at a time (RayWalk::trace). Scenes with iso-surfaces and
@@ -32,6 +37,7 @@ struct RaycastConfig {
 };
 
 const RendererParams& raycastParams();
+std::string_view valueName(RaycastDevice device);
 
 // `options` as a RaycastConfig. Throws Error naming the option at fault (checkParams).
 RaycastConfig raycastConfig(const RendererOptions& options);

@@ -8,7 +8,9 @@
 #include "core/Clock.h"
 #include "core/Error.h"
 #include "culling/EmptySpaceCulling.h"
+#include "gl/DeviceProbe.h"
 #include "raycast/BoundaryEntries.h"
+#include "raycast/gl/GlWalk.h"
 #include "raycast/PacketLanes.h"
 #include "raycast/PacketWalk.h"
 #include "raycast/RayWalk.h"
@@ -44,10 +46,12 @@ void RaycastRenderer::prepare(const Scene& scene, FrameStats& stats) {
     array_ = scene.array;
     revision_ = mesh.arrays[scene.array].revision;
     cullValid_ = false;
+    ++meshVersion_;
   } else if (revision_ != mesh.arrays[scene.array].revision) {
     mesh_->setScalars(mesh.arrays[scene.array].values);
     revision_ = mesh.arrays[scene.array].revision;
     cullValid_ = false;
+    ++meshVersion_;
   }
   stats.addPhase("prepare", secondsSince(t0));
 }
@@ -76,6 +80,28 @@ void startBehind(raycast::WalkRay& ray, float alphaFront, float m) {
 
 }  // namespace
 
+// Pixel (x, y)'s ray in the walk's space: the camera shifted by −origin in double, behind
+// Scene::front where early termination needs it.
+struct RayMaker {
+  const raycast::RayWalk& walk;
+  Camera localCamera;
+  const ImageRGBA* front;
+  float maxOpacity;
+  int width, height;
+
+  RayMaker(const raycast::RayWalk& w, const Scene& scene, float m)
+      : walk(w), localCamera(scene.camera), front(frontOf(scene, m)), maxOpacity(m), width(scene.width),
+        height(scene.height) {
+    localCamera.position -= scene.mesh->origin;
+    localCamera.focalPoint -= scene.mesh->origin;
+  }
+  raycast::WalkRay operator()(int x, int y) const {
+    raycast::WalkRay ray = walk.toWalk(localCamera.pixelRay(x, y, width, height));
+    if (front) startBehind(ray, front->at(x, y)[3], maxOpacity);
+    return ray;
+  }
+};
+
 void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
   const auto t0 = Clock::now();
   const std::vector<float> iso = sortedIsoValues(scene);
@@ -91,12 +117,13 @@ void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
     cullIso_ = iso;
     cullVolume_ = scene.volume;
     cullValid_ = true;
+    ++cullVersion_;
   }
   stats.addPhase("cull", secondsSince(t0));
 }
 
 void RaycastRenderer::report(const TetMesh& mesh, const raycast::WalkCounters& total, int threads,
-                             bool packets, raycast::PacketKernel kernel, FrameStats& stats) const {
+                             const std::string& device, FrameStats& stats) const {
   stats.setCounter(counter::kTets, double(mesh.cellCount()));
   stats.setCounter(counter::kRays, double(total.rays));
   stats.setCounter(counter::kCellSegments, double(total.steps));
@@ -112,15 +139,25 @@ void RaycastRenderer::report(const TetMesh& mesh, const raycast::WalkCounters& t
   stats.setCounter(counter::kCellsCulled, double(culled_));
   stats.setCounter(counter::kSkippedBoundaryFaces, double(mesh_->skippedBoundaryFaces));
   stats.setCounter(counter::kThreads, double(threads));
-  stats.notes.push_back(std::string("raycast: device cpu (the only backend built), ") +
-                        (packets ? std::string("rays in SIMD packets of 8 (") +
-                                       (kernel == raycast::PacketKernel::OmpSimd ? "omp simd"
-                                        : kernel == raycast::PacketKernel::Sse2 || !raycast::avx2Available() ? "SSE2"
-                                                                                 : "AVX2") + ")"
-                                 : std::string("one ray at a time")));
+  stats.notes.push_back("raycast: " + device);
   if (total.stepLimits > 0)
     stats.notes.push_back("raycast: " + std::to_string(total.stepLimits) +
                           " walks hit the step limit (inconsistent or overlapping cells)");
+}
+
+std::string RaycastRenderer::chooseDevice(bool& gpu) const {
+  switch (config_.device) {
+    case RaycastDevice::Cpu: gpu = false; return "device cpu (--device cpu)";
+    case RaycastDevice::Gpu: gpu = true; return "device gpu (--device gpu)";
+    case RaycastDevice::Auto: break;
+  }
+  const std::string gl = config_.backend == "osmesa" ? std::string("OSMesa") : probeGlRenderer(config_.backend);
+  gpu = !gl.empty() && config_.backend != "osmesa" && !isSoftwareRasterizer(gl);
+  if (gl.empty()) return "device cpu (--device auto: no GL device could be opened on " + config_.backend + ")";
+  if (!gpu)
+    return "device cpu (--device auto: GL is " + gl +
+           ", a software rasterizer, where the CPU walk is the faster: bench/README.md, \"raycast\")";
+  return "device gpu (--device auto: GL is " + gl + ", a GPU)";
 }
 
 ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
@@ -134,7 +171,6 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   prepare(scene, stats);
   cull(scene, stats);
 
-  const auto t0 = Clock::now();
   const TetMesh& mesh = *scene.mesh;
   const raycast::FloatTransfer tf(scene.tf);
   static const std::vector<glm::vec3> kNoGradients;
@@ -143,20 +179,42 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   raycast::WalkSettings settings{scene.isoSurfaces, scene.light, scene.light.position - mesh.origin,
                                  scene.volume, config_.maxOpacity};
   const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
-
-  const ImageRGBA* front = frontOf(scene, config_.maxOpacity);
+  const RayMaker rayAt(walk, scene, config_.maxOpacity);
 
   ImageRGBA image(scene.width, scene.height);
   // Only the pixels the scene asks for (a brick's: Scene::region); the rest stay empty.
   const PixelRect region = scene.region ? scene.region->clampedTo(scene.width, scene.height)
                                         : PixelRect::whole(scene.width, scene.height);
+  bool gpu = false;
+  std::string device = chooseDevice(gpu);
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  raycast::WalkCounters total;
+  if (gpu) {
+    if (!gl_) gl_ = std::make_unique<raycast::GlWalk>(config_.backend, config_.debug);
+    const auto t0 = Clock::now();
+    const int w = region.x1 - region.x0, h = region.empty() ? 0 : region.y1 - region.y0;
+    std::vector<raycast::WalkRay> rays(std::size_t(std::max(w, 0)) * std::size_t(std::max(h, 0)));
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::int64_t i = 0; i < std::int64_t(rays.size()); ++i)
+      rays[std::size_t(i)] = rayAt(region.x0 + int(i % w), region.y0 + int(i / w));
+    stats.addPhase("rays", secondsSince(t0));
+    if (!rays.empty())
+      gl_->trace(walk, scene, gradients, meshVersion_, cullVersion_, rays, region, image, total, stats);
+    device += ", " + gl_->description();
+  } else {
+    device += traceCpu(walk, rayAt, region, threads, image, total, stats);
+  }
+  report(mesh, total, threads, device, stats);
+  return image;
+}
+
+std::string RaycastRenderer::traceCpu(const raycast::RayWalk& walk, const RayMaker& rayAt, const PixelRect& region,
+                                      int threads, ImageRGBA& image, raycast::WalkCounters& total,
+                                      FrameStats& stats) const {
+  const auto t0 = Clock::now();
   const int tilesX = (region.x1 - region.x0 + kTile - 1) / kTile;
   const int tilesY = (region.y1 - region.y0 + kTile - 1) / kTile;
   const int tiles = region.empty() ? 0 : tilesX * tilesY;
-  // Rays in the mesh's local coordinates (the camera shifted by −origin in double).
-  Camera localCamera = scene.camera;
-  localCamera.position -= mesh.origin;
-  localCamera.focalPoint -= mesh.origin;
   const bool packets = config_.kernel != RaycastKernel::OneRay && !walk.hasSurfaces() &&
                        raycast::packetsFit(*mesh_);
   const raycast::PacketKernel kernel =
@@ -164,8 +222,6 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
       : config_.kernel == RaycastKernel::Sse2    ? raycast::PacketKernel::Sse2
       : config_.kernel == RaycastKernel::OmpSimd ? raycast::PacketKernel::OmpSimd
                                                  : raycast::PacketKernel::Best;
-  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
-  raycast::WalkCounters total;
 #pragma omp parallel num_threads(threads)
   {
     raycast::WalkCounters counters;
@@ -177,11 +233,7 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
       glm::vec4 colours[kTile * kTile];
       std::size_t n = 0;
       for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          raycast::WalkRay& ray = rays[n++];
-          ray = walk.toWalk(localCamera.pixelRay(x, y, scene.width, scene.height));
-          if (front) startBehind(ray, front->at(x, y)[3], config_.maxOpacity);
-        }
+        for (int x = x0; x < x1; ++x) rays[n++] = rayAt(x, y);
       if (packets) {
         raycast::tracePacketed(walk, rays, n, colours, counters, kernel);
       } else {
@@ -199,8 +251,12 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
     total += counters;
   }
   stats.addPhase("trace", secondsSince(t0));
-  report(mesh, total, threads, packets, kernel, stats);
-  return image;
+  return packets ? std::string(", rays in SIMD packets of 8 (") +
+                       (kernel == raycast::PacketKernel::OmpSimd                             ? "omp simd"
+                        : kernel == raycast::PacketKernel::Sse2 || !raycast::avx2Available() ? "SSE2"
+                                                                                              : "AVX2") +
+                       ")"
+                 : std::string(", one ray at a time");
 }
 
 }  // namespace ptvr

@@ -30,9 +30,11 @@ namespace ptvr {
 namespace raycast {
 struct WalkMesh;
 class BoundaryEntries;
+class GlWalk;
+class RayWalk;
 struct WalkCounters;
-enum class PacketKernel;
 }  // namespace raycast
+struct RayMaker;
 
 class RaycastRenderer : public Renderer {
 public:
@@ -45,8 +47,13 @@ private:
   void prepare(const Scene& scene, FrameStats& stats);
   void cull(const Scene& scene, FrameStats& stats);
   // The frame's counters and notes.
-  void report(const TetMesh& mesh, const raycast::WalkCounters& total, int threads, bool packets,
-              raycast::PacketKernel kernel, FrameStats& stats) const;
+  void report(const TetMesh& mesh, const raycast::WalkCounters& total, int threads, const std::string& device,
+              FrameStats& stats) const;
+  // --device: sets `gpu` and says which device walks and why (for the note).
+  std::string chooseDevice(bool& gpu) const;
+  // The CPU backend's "trace" phase; returns how its rays were walked, for the note.
+  std::string traceCpu(const raycast::RayWalk& walk, const RayMaker& rayAt, const PixelRect& region, int threads,
+                       ImageRGBA& image, raycast::WalkCounters& total, FrameStats& stats) const;
 
   RaycastConfig config_;
   // What "prepare" built, and what it was built from.
@@ -60,6 +67,10 @@ private:
   TransferFunction cullTf_;
   std::vector<float> cullIso_;
   bool cullVolume_ = true, cullValid_ = false;
+  // The GL compute backend (--device gpu), made on its first frame; what it uploaded is
+  // keyed on these versions of the walk mesh and the cull.
+  std::unique_ptr<raycast::GlWalk> gl_;
+  std::uint64_t meshVersion_ = 0, cullVersion_ = 0;
 };
 
 }  // namespace ptvr

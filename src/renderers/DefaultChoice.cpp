@@ -2,35 +2,13 @@
 
 #include <algorithm>
 #include <iterator>
-#include <map>
-#include <mutex>
 #include <set>
 
 #include "core/Error.h"
 #include "core/JoinNames.h"
-#include "gl/Context.h"
+#include "gl/DeviceProbe.h"
 
 namespace ptvr {
-
-std::string probeGlRenderer(const std::string& backend) {
-  static std::mutex mutex;
-  static std::map<std::string, std::string> probed;
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (const auto it = probed.find(backend); it != probed.end()) return it->second;
-  std::string renderer;
-  try {
-    renderer = createHeadlessContext(backend)->info().renderer;
-  } catch (const Error&) {
-    // No usable GL here: the CPU renderers still work, and the choice says so.
-  }
-  return probed[backend] = renderer;
-}
-
-bool isSoftwareRasterizer(const std::string& glRenderer) {
-  for (const char* name : {"llvmpipe", "softpipe", "swrast"})
-    if (glRenderer.find(name) != std::string::npos) return true;
-  return false;
-}
 
 namespace {
 

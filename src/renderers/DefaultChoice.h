@@ -10,16 +10,10 @@
 //     VTK's PT mapper and 2.7-5.5x faster than hapt there; a GPU gets hapt, which runs
 //     on it (raycast has no GPU backend yet).
 // The choice does not depend on the scene: every bench scene gave the same answer.
+#include "gl/DeviceProbe.h"
 #include "render/Renderer.h"
 
 namespace ptvr {
-
-// The GL_RENDERER string of a context of `backend` ("" when none can be made), probed
-// once per backend and process.
-std::string probeGlRenderer(const std::string& backend);
-
-// True for Mesa's software rasterizers.
-bool isSoftwareRasterizer(const std::string& glRenderer);
 
 // The chooser registered by registerBuiltinRenderers (RendererRegistry::setChooser).
 // Throws Error when the options given belong to two renderers.

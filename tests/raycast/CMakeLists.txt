@@ -1,6 +1,18 @@
 ptvr_add_test(raycast_renderer_test LABELS cpu
   SOURCES RaycastRendererTest.cpp
   LIBS ptvr_raycast ptvr_reference)
+# The same tests through the GL compute backend (--device gpu, EGL): against the same
+# reference with the same bounds.
+ptvr_add_test(raycast_gpu_test LABELS gl PREFIX "gpu."
+  SOURCES RaycastRendererTest.cpp RaycastStabilityTest.cpp
+  LIBS ptvr_raycast ptvr_reference ptvr_image)
+target_compile_definitions(raycast_gpu_test PRIVATE PTVR_RAYCAST_TEST_GPU)
+target_include_directories(raycast_gpu_test PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}")
+# The GL compute walk against the CPU walk on every headless backend: images within
+# float noise, the same counters.
+ptvr_add_test(raycast_gpu_gl_test LABELS gl
+  SOURCES RaycastGpuGLTest.cpp
+  LIBS ptvr_raycast ptvr_reference ptvr_image ptvr_gl)
 # The walk variants side by side (not a test): build/release/tests/raycast/ptvr_raycast_bench.
 add_executable(ptvr_raycast_bench RaycastBench.cpp)
 target_link_libraries(ptvr_raycast_bench PRIVATE ptvr_raycast ptvr_scene ptvr_warnings)
