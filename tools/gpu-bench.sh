@@ -17,15 +17,16 @@
 # Sizes take a k or M suffix; each becomes the grid n³ cubes × 6 tets nearest to it
 # (1M: 55³, 998,250 tets; 10M: 119³, 10,110,954; 50M: 203³, 50,192,562), made once by
 # ptvr_make_grid under --grids (default /tmp/ptvr-gpu-bench). The default modes are every
-# renderer's modes with the default sorter (radix) and culling on (the default transfer
-# function culls nothing on these grids, and the sorters are compared by `ptvr bench`).
+# sorting renderer's modes with the default sorter (radix) and culling on (the default
+# transfer function culls nothing on these grids, and the sorters are compared by `ptvr
+# bench`), and raycast's on each device (cpu, and gpu: its GL compute walk).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${PTVR_BUILD:-$here/build/release}"
 sizes="1M,10M,50M"
 frames=4
 size=512
-modes='*/radix/*cull=on*'
+modes='*/radix/*cull=on*,raycast/device=cpu/*,raycast/device=gpu/*'
 backend=egl
 grids=/tmp/ptvr-gpu-bench
 out=""

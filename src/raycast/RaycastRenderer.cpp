@@ -156,7 +156,8 @@ std::string RaycastRenderer::chooseDevice(bool& gpu) const {
   if (gl.empty()) return "device cpu (--device auto: no GL device could be opened on " + config_.backend + ")";
   if (!gpu)
     return "device cpu (--device auto: GL is " + gl +
-           ", a software rasterizer, where the CPU walk is the faster: bench/README.md, \"raycast\")";
+           ", a software rasterizer, where the CPU walk measured 2.5-2.7x faster than the compute walk: "
+           "bench/README.md, \"raycast\")";
   return "device gpu (--device auto: GL is " + gl + ", a GPU)";
 }
 

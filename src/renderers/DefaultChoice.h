@@ -8,7 +8,8 @@
 //   - otherwise the GL device decides: a software rasterizer (llvmpipe, softpipe, swrast;
 //     OSMesa always), or no GL at all, gets raycast, whose CPU walk was 4.5-6x faster than
 //     VTK's PT mapper and 2.7-5.5x faster than hapt there; a GPU gets hapt, which runs
-//     on it (raycast has no GPU backend yet).
+//     on it (raycast's GL compute walk, --device gpu, has not been measured against it
+//     on a GPU: no GPU was lent to this work).
 // The choice does not depend on the scene: every bench scene gave the same answer.
 #include "gl/DeviceProbe.h"
 #include "render/Renderer.h"

@@ -32,12 +32,28 @@ add_test(NAME cli.render.raycast_stats COMMAND ptvr render meshes/post.vtk --ren
   --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_stats.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.render.raycast_stats PROPERTIES LABELS cpu
   PASS_REGULAR_EXPRESSION "steps per ray: [0-9.]+\n.*boundary re-entries: [0-9]+\n.*terminated rays: [0-9]+\n.*note: raycast: device cpu")
+# --device gpu walks in GL compute and says so with the GL device; --device auto (the
+# default) says which it picked and why.
+add_test(NAME cli.render.raycast_device_gpu COMMAND ptvr render meshes/post.vtk --renderer raycast
+  --device gpu --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_gpu.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.raycast_device_gpu PROPERTIES LABELS gl
+  PASS_REGULAR_EXPRESSION "walk \\(gpu\\).*note: raycast: device gpu \\(--device gpu\\), [^\n]+/[^\n]+")
+add_test(NAME cli.render.raycast_device_auto COMMAND ptvr render meshes/post.vtk --renderer raycast
+  --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_auto.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.render.raycast_device_auto PROPERTIES LABELS gl
+  PASS_REGULAR_EXPRESSION "note: raycast: device (cpu|gpu) \\(--device auto: [^\n]+\\)")
 # The viewer and the player drive raycast as they drive hapt (the registry's renderer).
 add_test(NAME raycast.view_vs_render COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast
   -DMESH=${PROJECT_SOURCE_DIR}/meshes/post.vtk
   -P "${CMAKE_CURRENT_SOURCE_DIR}/view_raycast.cmake")
 set_tests_properties(raycast.view_vs_render PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
+  TIMEOUT 180)
+add_test(NAME raycast.view_vs_render.gpu COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast -DDEVICE=gpu
+  -DMESH=${PROJECT_SOURCE_DIR}/meshes/post.vtk
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/view_raycast.cmake")
+set_tests_properties(raycast.view_vs_render.gpu PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:"
   TIMEOUT 180)
 add_test(NAME cli.play.raycast COMMAND ptvr play tests/play/data/two.pvd --renderer raycast
   --size 32,24 --stats -o ${PTVR_TEST_OUTPUT}/play/raycast/%02d.png

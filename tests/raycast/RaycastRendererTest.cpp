@@ -222,6 +222,22 @@ TEST(RaycastRendererTest, ParamsAreDeclaredAndChecked) {
     EXPECT_NE(std::string(e.what()).find("--max-opacity"), std::string::npos) << e.what();
   }
   checkDeclaration("raycast", raycastParams());
+  // --device: auto by default; cpu and gpu as given; the GL backend's name goes with it.
+  RendererOptions devices;
+  EXPECT_EQ(raycastConfig(devices).device, RaycastDevice::Auto);
+  devices.params["device"] = "gpu";
+  devices.backend = "osmesa";
+  EXPECT_EQ(raycastConfig(devices).device, RaycastDevice::Gpu);
+  EXPECT_EQ(raycastConfig(devices).backend, "osmesa");
+  devices.params["device"] = "cpu";
+  EXPECT_EQ(raycastConfig(devices).device, RaycastDevice::Cpu);
+  devices.params["device"] = "tpu";
+  try {
+    raycastConfig(devices);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--device"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RaycastRendererTest, BadSceneMessages) {
