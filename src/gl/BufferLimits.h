@@ -57,14 +57,16 @@ inline std::string formatBytes(std::size_t bytes) {
 //    per buffer (GL_MAX_SHADER_STORAGE_BLOCK_SIZE = 134217728); ..."
 // `what` names the mesh and the buffer, e.g. "hapt: wing.vtu: the tetrahedra buffer
 // (10,000,000 cells x 16 bytes)". A limit of 0 means unknown: nothing is checked.
+// `advice` says what to do instead (the default names the reference renderer).
 inline void checkBufferFits(const std::string& what, std::size_t bytes, std::size_t limit,
-                            const char* limitName = "GL_MAX_SHADER_STORAGE_BLOCK_SIZE") {
+                            const char* limitName = "GL_MAX_SHADER_STORAGE_BLOCK_SIZE",
+                            const char* advice = "render a smaller mesh (or a part of it), use --renderer "
+                                                 "reference (CPU, no buffer limit), or a GPU driver with larger "
+                                                 "limits") {
   if (limit == 0 || bytes <= limit) return;
   throw Error(what + " needs " + formatBytes(bytes) + " (" + std::to_string(bytes) +
               " bytes), but this GL context allows at most " + formatBytes(limit) +
-              " per buffer (" + limitName + " = " + std::to_string(limit) +
-              "); render a smaller mesh (or a part of it), use --renderer reference (CPU, no "
-              "buffer limit), or a GPU driver with larger limits");
+              " per buffer (" + limitName + " = " + std::to_string(limit) + "); " + advice);
 }
 
 }  // namespace ptvr

@@ -63,7 +63,9 @@ RendererChoice chooseDefaultRenderer(const RendererOptions& options) {
     return {"raycast", device + ", a software rasterizer: raycast's CPU walk is the fastest exact renderer "
                                 "there (bench/README.md, \"The default renderer\")"};
   if (may("hapt"))
-    return {"hapt", device + (software ? "" : : a GPU, which hapt draws on (raycast's GL compute walk has not been measured against it on a GPU)")};
+    return {"hapt", device + (software ? ""
+                                       : ": a GPU, which hapt draws on (raycast's GL compute walk has not been "
+                                         "measured against it on a GPU)")};
   if (may("raycast")) return {"raycast", device};
   const auto names = RendererRegistry::instance().names();
   if (names.empty()) throw Error("--renderer auto: no renderer is registered");

@@ -42,6 +42,12 @@ add_test(NAME cli.render.raycast_device_auto COMMAND ptvr render meshes/post.vtk
   --size 64,48 --stats -o ${PTVR_TEST_OUTPUT}/raycast_auto.png WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.render.raycast_device_auto PROPERTIES LABELS gl
   PASS_REGULAR_EXPRESSION "note: raycast: device (cpu|gpu) \\(--device auto: [^\n]+\\)")
+if(TARGET ptvr_make_grid)
+  add_test(NAME raycast.gpu_buffer_limit COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
+    -DMAKE_GRID=$<TARGET_FILE:ptvr_make_grid> -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/gpu_buffer_limit.cmake")
+  set_tests_properties(raycast.gpu_buffer_limit PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
 # The viewer and the player drive raycast as they drive hapt (the registry's renderer).
 add_test(NAME raycast.view_vs_render COMMAND "${CMAKE_COMMAND}" -DPTVR=$<TARGET_FILE:ptvr>
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${PTVR_TEST_OUTPUT}/raycast

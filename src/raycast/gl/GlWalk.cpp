@@ -84,13 +84,18 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
   const std::string where = "raycast: --device gpu: " +
                             (scene.mesh->sourcePath.empty() ? std::string("<memory>") : scene.mesh->sourcePath);
   const std::size_t limit = s.limits.maxShaderStorageBlockSize;
+  const auto fits = [limit](const std::string& what, std::size_t bytes) {
+    checkBufferFits(what, bytes, limit, "GL_MAX_SHADER_STORAGE_BLOCK_SIZE",
+                    "use --device cpu (no buffer limit), or a budget (--gpu-memory, --brick-cells) that draws "
+                    "the mesh in bricks that fit");
+  };
   if (meshVersion != s.meshVersion) {
-    checkBufferFits(where + ": the walk's vertex buffer (" + std::to_string(mesh.vertices.size()) + " x 16 bytes)",
-                    bufferBytes(mesh.vertices.size(), 16), limit);
-    checkBufferFits(where + ": the walk's cell buffer (" + std::to_string(mesh.cells.size()) + " x 32 bytes)",
-                    bufferBytes(mesh.cells.size(), 32), limit);
-    checkBufferFits(where + ": the boundary buffer (" + std::to_string(mesh.boundary.size()) + " x 16 bytes)",
-                    bufferBytes(mesh.boundary.size(), 16), limit);
+    fits(where + ": the walk's vertex buffer (" + std::to_string(mesh.vertices.size()) + " x 16 bytes)",
+         bufferBytes(mesh.vertices.size(), 16));
+    fits(where + ": the walk's cell buffer (" + std::to_string(mesh.cells.size()) + " x 32 bytes)",
+         bufferBytes(mesh.cells.size(), 32));
+    fits(where + ": the boundary buffer (" + std::to_string(mesh.boundary.size()) + " x 16 bytes)",
+         bufferBytes(mesh.boundary.size(), 16));
     std::vector<glm::uvec4> tris(mesh.boundary.size());
     for (std::size_t i = 0; i < tris.size(); ++i) {
       const auto& b = mesh.boundary[i];
@@ -106,14 +111,13 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     const std::vector<std::uint8_t>& bytes = walk.visible();
     std::vector<std::uint8_t> padded(bytes.size() + 4 - bytes.size() % 4, 0);
     std::copy(bytes.begin(), bytes.end(), padded.begin());
-    checkBufferFits(where + ": the visible-cell buffer (" + std::to_string(bytes.size()) + " bytes)", padded.size(),
-                    limit);
+    fits(where + ": the visible-cell buffer (" + std::to_string(bytes.size()) + " bytes)", padded.size());
     s.visible = makeDynamicBuffer(padded.data(), padded.size(), "raycast visible cells");
     s.cullVersion = cullVersion;
   }
   if (!gradients.empty() && s.gradientCount != gradients.size()) {
-    checkBufferFits(where + ": the gradient buffer (" + std::to_string(gradients.size()) + " x 16 bytes)",
-                    bufferBytes(gradients.size(), 16), limit);
+    fits(where + ": the gradient buffer (" + std::to_string(gradients.size()) + " x 16 bytes)",
+         bufferBytes(gradients.size(), 16));
     std::vector<glm::vec4> g(gradients.size());
     for (std::size_t i = 0; i < g.size(); ++i) g[i] = glm::vec4(gradients[i], 0.f);
     s.gradients = makeDynamicBuffer(g.data(), g.size() * 16, "raycast gradients");
@@ -165,7 +169,6 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
                 std::to_string(groupsX) + " work groups across, over GL_MAX_COMPUTE_WORK_GROUP_COUNT[0] = " +
                 std::to_string(s.maxGroups[0]) + ": use --device cpu or a narrower --size");
   double entrySeconds = 0, walkSeconds = 0;
-  std::vector<std::uint32_t> totals(2 * kCounters, 0);
   std::vector<std::vector<Entry>> hits;
   std::vector<GpuRay> chunkRays;
   std::vector<glm::uvec2> ranges;
@@ -198,8 +201,8 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
       ranges[i].y = std::uint32_t(list.size());
     }
     if (list.empty()) list.emplace_back(0.f, 0.f);
-    checkBufferFits(where + ": a chunk's entry list (" + std::to_string(list.size()) + " x 8 bytes)",
-                    bufferBytes(list.size(), 8), limit);
+    fits(where + ": a chunk's entry list (" + std::to_string(list.size()) + " x 8 bytes)",
+         bufferBytes(list.size(), 8));
     entrySeconds += secondsSince(t0);
 
     t0 = Clock::now();
