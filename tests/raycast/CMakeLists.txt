@@ -74,3 +74,7 @@ if(TARGET ptvr_make_grid)
     -P "${CMAKE_CURRENT_SOURCE_DIR}/kuhn_default_vs_reference.cmake")
   set_tests_properties(raycast.kuhn_default_vs_reference PROPERTIES LABELS cpu)
 endif()
+# How many faces part visible from culled cells, and Embree's build rate (not a test):
+# build/release/tests/raycast/ptvr_empty_space_bench MESH Q-FILE|"" ARRAY.
+add_executable(ptvr_empty_space_bench EmptySpaceBench.cpp)
+target_link_libraries(ptvr_empty_space_bench PRIVATE ptvr_raycast ptvr_scene ptvr_culling ptvr_io ptvr_warnings)
