@@ -10,6 +10,7 @@ namespace {
 
 constexpr const char* kDevice = "device";
 constexpr const char* kMaxOpacity = "max-opacity";
+constexpr const char* kSkipEmpty = "skip-empty";
 
 }  // namespace
 
@@ -23,6 +24,10 @@ const RendererParams& raycastParams() {
       // The values are the ones the bench measures; the default is RaycastConfig's.
       {kMaxOpacity, {"0.999", "0.99", "0.95", "1"}, "0.999",
        "early ray termination: a ray stops once its opacity reaches this (1: never)"},
+      {kSkipEmpty, {"on", "off"}, "on",
+       "empty-space skipping: on walks only the cells the transfer function leaves visible, "
+       "re-entering past each run of culled cells through Embree (rebuilt when the cull "
+       "changes); off steps through culled cells without integrating them"},
   };
   return declared;
 }
@@ -34,6 +39,7 @@ RaycastConfig raycastConfig(const RendererOptions& options) {
   config.backend = options.backend;
   const std::string device = paramValue("raycast", raycastParams(), options.params, kDevice);
   config.device = device == "cpu" ? RaycastDevice::Cpu : device == "gpu" ? RaycastDevice::Gpu : RaycastDevice::Auto;
+  config.skipEmpty = paramValue("raycast", raycastParams(), options.params, kSkipEmpty) == "on";
   config.maxOpacity =
       std::strtof(paramValue("raycast", raycastParams(), options.params, kMaxOpacity).c_str(), nullptr);
   return config;

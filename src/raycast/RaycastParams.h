@@ -26,6 +26,10 @@ struct RaycastConfig {
   // the 0.002 the renderer must keep; 0.999 gives 2.7e-4 for 11–19% more time than 0.99
   // (bench/README.md, "raycast").
   float maxOpacity = 0.999f;
+  // Empty-space skipping: where the cull leaves cells out, rays walk only the visible
+  // cells and are re-entered by Embree past each run of culled ones (WalkMesh::visiblePart)
+  // instead of stepping through them; rebuilt with each cull.
+  bool skipEmpty = true;
   int threads = 0;  // 0 = OpenMP default
   std::string backend = "egl";  // the GL backend of --device gpu
   bool debug = false;           // KHR_debug output for that context

@@ -118,6 +118,12 @@ void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
     cullVolume_ = scene.volume;
     cullValid_ = true;
     ++cullVersion_;
+    visibleEntries_.reset();
+    visibleMesh_.reset();
+    if (config_.skipEmpty && culled_ > 0 && !kept.empty()) {
+      visibleMesh_ = std::make_unique<raycast::WalkMesh>(mesh_->visiblePart(mesh, visible_));
+      visibleEntries_ = std::make_unique<raycast::BoundaryEntries>(*visibleMesh_);
+    }
   }
   stats.addPhase("cull", secondsSince(t0));
 }
@@ -179,7 +185,11 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   const std::vector<glm::vec3>& gradients = lit ? mesh.vertexGradients(scene.array) : kNoGradients;
   raycast::WalkSettings settings{scene.isoSurfaces, scene.light, scene.light.position - mesh.origin,
                                  scene.volume, config_.maxOpacity};
-  const raycast::RayWalk walk(*mesh_, *entries_, tf, visible_, gradients, std::move(settings));
+  // Skipping empty space, the walk sees only the visible cells (and enters them through
+  // their own faces); the GPU backend uploads that mesh as one more version.
+  const bool skipping = visibleMesh_ != nullptr;
+  const raycast::RayWalk walk(skipping ? *visibleMesh_ : *mesh_, skipping ? *visibleEntries_ : *entries_, tf,
+                              visible_, gradients, std::move(settings));
   const RayMaker rayAt(walk, scene, config_.maxOpacity);
 
   ImageRGBA image(scene.width, scene.height);
@@ -200,11 +210,13 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
       rays[std::size_t(i)] = rayAt(region.x0 + int(i % w), region.y0 + int(i / w));
     stats.addPhase("rays", secondsSince(t0));
     if (!rays.empty())
-      gl_->trace(walk, scene, gradients, meshVersion_, cullVersion_, rays, region, image, total, stats);
+      gl_->trace(walk, scene, gradients, skipping ? (meshVersion_ << 32) + cullVersion_ : meshVersion_, cullVersion_,
+                 rays, region, image, total, stats);
     device += ", " + gl_->description();
   } else {
     device += traceCpu(walk, rayAt, region, threads, image, total, stats);
   }
+  if (skipping) device += ", empty space skipped (" + std::to_string(visibleMesh_->boundary.size()) + " faces of visible cells to enter by)";
   report(mesh, total, threads, device, stats);
   return image;
 }

@@ -71,6 +71,10 @@ private:
   // keyed on these versions of the walk mesh and the cull.
   std::unique_ptr<raycast::GlWalk> gl_;
   std::uint64_t meshVersion_ = 0, cullVersion_ = 0;
+  // Empty-space skipping (RaycastConfig::skipEmpty): the walk mesh of the visible cells
+  // and its entry scene, made by "cull" when it leaves cells out; null: walk mesh_.
+  std::unique_ptr<raycast::WalkMesh> visibleMesh_;
+  std::unique_ptr<raycast::BoundaryEntries> visibleEntries_;
 };
 
 }  // namespace ptvr

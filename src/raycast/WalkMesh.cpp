@@ -58,6 +58,34 @@ WalkMesh WalkMesh::build(const TetMesh& mesh, std::size_t array) {
   return w;
 }
 
+WalkMesh WalkMesh::visiblePart(const TetMesh& mesh, const std::vector<std::uint8_t>& visible) const {
+  WalkMesh w;
+  w.vertices = vertices;
+  w.centre = centre;
+  w.radius = radius;
+  w.cells = cells;
+  std::vector<BoundaryFace> faces;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (!visible[c]) continue;
+    for (int f = 0; f < 4; ++f) {
+      const std::uint32_t next = cells[c].next[f];
+      const bool intoCulled = next != kNoCell && !visible[next >> 2];
+      if (intoCulled) w.cells[c].next[f] = kNoCell;
+      // The mesh's own boundary faces, and those into culled cells (not the faces whose
+      // neighbour repeats a vertex: the full walk does not cross those either).
+      if (intoCulled || mesh.neighbors()[c][f] == kBoundary) faces.push_back({std::uint32_t(c), std::uint8_t(f)});
+    }
+  }
+  w.boundary = reference::orientedFaceTriangles(mesh, faces, w.skippedBoundaryFaces);
+  w.boundaryNormals.resize(w.boundary.size());
+  for (std::size_t i = 0; i < w.boundary.size(); ++i) {
+    const auto& v = w.boundary[i].v;
+    const glm::vec3 a(w.vertices[v[0]]), bb(w.vertices[v[1]]), c(w.vertices[v[2]]);
+    w.boundaryNormals[i] = glm::cross(bb - a, c - a);
+  }
+  return w;
+}
+
 void WalkMesh::setScalars(const std::vector<float>& values) {
   for (std::size_t v = 0; v < vertices.size() && v < values.size(); ++v) vertices[v].w = values[v];
 }

@@ -41,6 +41,13 @@ struct WalkMesh {
   static WalkMesh build(const TetMesh& mesh, std::size_t array);
   // Replaces the scalars only (a time step with the same topology).
   void setScalars(const std::vector<float>& values);
+  // The walk through the visible cells alone (empty-space skipping): this mesh with every
+  // face into a culled cell closed (kNoCell), and as its boundary the faces of visible
+  // cells on the mesh boundary or against a culled cell, oriented out of the visible cell.
+  // A ray then leaves at the first culled cell and is re-entered by Embree at the next
+  // visible one, instead of stepping through every culled cell between. `mesh`: the
+  // TetMesh this was built from; `visible`: one byte per cell.
+  WalkMesh visiblePart(const TetMesh& mesh, const std::vector<std::uint8_t>& visible) const;
 };
 
 }  // namespace ptvr::raycast

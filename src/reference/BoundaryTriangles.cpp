@@ -46,11 +46,16 @@ void orientFlatCellFaces(std::vector<BoundaryTriangle>& tris, std::vector<char>&
 }  // namespace
 
 std::vector<BoundaryTriangle> orientedBoundaryTriangles(const TetMesh& mesh, std::size_t& skipped) {
+  return orientedFaceTriangles(mesh, mesh.boundaryFaces(), skipped);
+}
+
+std::vector<BoundaryTriangle> orientedFaceTriangles(const TetMesh& mesh, std::span<const BoundaryFace> faces,
+                                                    std::size_t& skipped) {
   const auto& volumes = mesh.signedVolumes();
   std::vector<BoundaryTriangle> tris;
   std::vector<char> oriented;
-  tris.reserve(mesh.boundaryFaces().size());
-  for (const auto& bf : mesh.boundaryFaces()) {
+  tris.reserve(faces.size());
+  for (const auto& bf : faces) {
     const Tet& t = mesh.tets[bf.cell];
     if (repeatsVertex(t)) {  // zero volume and no usable adjacency: never entered
       ++skipped;

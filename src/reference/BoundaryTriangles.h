@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/TetMesh.h"
@@ -22,5 +23,11 @@ struct BoundaryTriangle {
 // in `skipped`): those of cells that repeat a vertex (no usable adjacency), and those of
 // flat cells whose orientation could not be taken from a neighbouring boundary face.
 std::vector<BoundaryTriangle> orientedBoundaryTriangles(const TetMesh& mesh, std::size_t& skipped);
+
+// The same for any faces of `mesh` (cell, face): each oriented away from its cell, so a ray
+// entering the cell through it sees all edge tests negative (raycast's visible part: the
+// faces of visible cells on the boundary or against culled cells).
+std::vector<BoundaryTriangle> orientedFaceTriangles(const TetMesh& mesh, std::span<const BoundaryFace> faces,
+                                                    std::size_t& skipped);
 
 }  // namespace ptvr::reference

@@ -348,7 +348,7 @@ TEST(BenchRunTest, RaycastRowSaysHowTheRaysWalked) {
       {"name": "post", "mesh": ")" << PTVR_SOURCE_DIR << R"(/meshes/post.vtk", "azimuth": 30,
        "elevation": 20}]})";
   const auto scenes = readSceneFile(sceneFile.string(), "");
-  const auto modes = selectModes("raycast/device=cpu/max-opacity=0.99");
+  const auto modes = selectModes("raycast/device=cpu/max-opacity=0.99/skip-empty=on");
   ASSERT_EQ(modes.size(), 1u);
   BenchConfig config;
   config.frames = 1;

@@ -199,14 +199,26 @@ TEST(RaycastRendererTest, CountersAndTransparentCells) {
   Scene t = s;
   t.tf = TransferFunction({{0.0, {1, 1, 1}, 0.0}, {0.55, {1, 1, 1}, 0.0}, {0.6, {1, 0, 0}, 1.0},
                            {0.65, {1, 1, 1}, 0.0}, {1.0, {1, 1, 1}, 0.0}});
-  FrameStats culled;
+  FrameStats culled, stepped;
   const ImageRGBA img = raycast(t, 1.f, &culled);
   EXPECT_GT(counterOf(culled, counter::kCellsCulled), 0);
-  // The culled cells are stepped through (transparent steps), the others integrated.
-  EXPECT_GT(counterOf(culled, counter::kTransparentSteps), 0);
-  EXPECT_LT(counterOf(culled, counter::kTransparentSteps), counterOf(culled, counter::kCellSegments));
+  // --skip-empty off: the culled cells are stepped through (transparent steps), the
+  // others integrated.
+  RaycastRenderer noSkip(RaycastConfig{.device = test::kRaycastTestDevice, .maxOpacity = 1.f, .skipEmpty = false,
+                                       .threads = 2});
+  const ImageRGBA steppedImg = noSkip.render(t, stepped);
+  EXPECT_GT(counterOf(stepped, counter::kTransparentSteps), 0);
+  EXPECT_LT(counterOf(stepped, counter::kTransparentSteps), counterOf(stepped, counter::kCellSegments));
   EXPECT_EQ(counterOf(stats, counter::kTransparentSteps), 0);
+  EXPECT_LE(diff(steppedImg, reference(t)).maxAbs, 1e-5);
+  // on (the default): the walk leaves at the first culled cell and is re-entered past the
+  // run, so it takes no transparent step and fewer steps (a ray through culled cells
+  // alone is not walked at all); the same image.
+  EXPECT_EQ(counterOf(culled, counter::kTransparentSteps), 0);
+  EXPECT_LT(counterOf(culled, counter::kCellSegments), counterOf(stepped, counter::kCellSegments));
+  EXPECT_GT(counterOf(culled, counter::kBoundaryEntries), 0);
   EXPECT_LE(diff(img, reference(t)).maxAbs, 1e-5);
+  EXPECT_LE(diff(img, steppedImg).maxAbs, 1e-5);
 }
 
 TEST(RaycastRendererTest, ParamsAreDeclaredAndChecked) {
