@@ -9,6 +9,22 @@
 
 namespace ptvr::raycast {
 
+namespace {
+
+// Each boundary triangle's (v1 − v0)×(v2 − v0) in the walk's normalised space.
+std::vector<glm::vec3> normalsOf(const std::vector<glm::vec4>& vertices,
+                                 const std::vector<reference::BoundaryTriangle>& boundary) {
+  std::vector<glm::vec3> normals(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const auto& v = boundary[i].v;
+    const glm::vec3 a(vertices[v[0]]), b(vertices[v[1]]), c(vertices[v[2]]);
+    normals[i] = glm::cross(b - a, c - a);
+  }
+  return normals;
+}
+
+}  // namespace
+
 WalkMesh WalkMesh::build(const TetMesh& mesh, std::size_t array) {
   const std::string name = mesh.sourcePath.empty() ? "<memory>" : mesh.sourcePath;
   if (array >= mesh.arrays.size())
@@ -49,12 +65,7 @@ WalkMesh WalkMesh::build(const TetMesh& mesh, std::size_t array) {
     }
   }
   w.boundary = reference::orientedBoundaryTriangles(mesh, w.skippedBoundaryFaces);
-  w.boundaryNormals.resize(w.boundary.size());
-  for (std::size_t i = 0; i < w.boundary.size(); ++i) {
-    const auto& v = w.boundary[i].v;
-    const glm::vec3 a(w.vertices[v[0]]), bb(w.vertices[v[1]]), c(w.vertices[v[2]]);
-    w.boundaryNormals[i] = glm::cross(bb - a, c - a);
-  }
+  w.boundaryNormals = normalsOf(w.vertices, w.boundary);
   return w;
 }
 
@@ -77,12 +88,7 @@ WalkMesh WalkMesh::visiblePart(const TetMesh& mesh, const std::vector<std::uint8
     }
   }
   w.boundary = reference::orientedFaceTriangles(mesh, faces, w.skippedBoundaryFaces);
-  w.boundaryNormals.resize(w.boundary.size());
-  for (std::size_t i = 0; i < w.boundary.size(); ++i) {
-    const auto& v = w.boundary[i].v;
-    const glm::vec3 a(w.vertices[v[0]]), bb(w.vertices[v[1]]), c(w.vertices[v[2]]);
-    w.boundaryNormals[i] = glm::cross(bb - a, c - a);
-  }
+  w.boundaryNormals = normalsOf(w.vertices, w.boundary);
   return w;
 }
 
