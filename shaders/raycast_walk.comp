@@ -35,7 +35,9 @@ layout(std430, binding = PTVR_BINDING_SSBO_RAYS) readonly buffer Rays { WalkRay 
 // Per pixel its entries' range [first, last) in entryTriangle: the boundary triangles the
 // line enters by, sorted by t, with their t (BoundaryEntries::entering).
 layout(std430, binding = PTVR_BINDING_SSBO_ENTRIES) readonly buffer Entries { uvec2 entryRange[]; };
-layout(std430, binding = PTVR_BINDING_SSBO_ENTRY_LIST) readonly buffer EntryList { vec2 entryList[]; };
+// (triangle, t as float bits): an id kept as an integer (as float bits a small id would be
+// a denormal, which GLSL lets a driver flush to zero).
+layout(std430, binding = PTVR_BINDING_SSBO_ENTRY_LIST) readonly buffer EntryList { uvec2 entryList[]; };
 // The premultiplied colour per pixel of this chunk.
 layout(std430, binding = PTVR_BINDING_SSBO_IMAGE) writeonly buffer Image { vec4 image[]; };
 // WalkCounters, 64-bit as (low, high) pairs: rays, steps, transparent steps, entries,
@@ -187,9 +189,10 @@ float walk(uint tri, float entryT, vec3 o, vec3 d, float tNear, float tFar, floa
   }
   for (int k = 0; k < 3; ++k) fE[k] = edgeValue(d, fQ[k], fQ[(k + 1) % 3]);
   float w0 = max(0.0, -fE[1]), w1 = max(0.0, -fE[2]), w2 = max(0.0, -fE[0]);
-  float w = w0 + w1 + w2;
-  float t0 = w > 0.0 ? (w0 * fT[0] + w1 * fT[1] + w2 * fT[2]) / w : entryT;
-  float s0 = w > 0.0 ? (w0 * fS[0] + w1 * fS[1] + w2 * fS[2]) / w : (fS[0] + fS[1] + fS[2]) / 3.0;
+  // precise: the blends round as the C++ (-ffp-contract=off), not fused per call site
+  precise float w = w0 + w1 + w2;
+  precise float t0 = w > 0.0 ? (w0 * fT[0] + w1 * fT[1] + w2 * fT[2]) / w : entryT;
+  precise float s0 = w > 0.0 ? (w0 * fS[0] + w1 * fS[1] + w2 * fS[2]) / w : (fS[0] + fS[1] + fS[2]) / 3.0;
   uint cell = b.w >> 2, fin = b.w & 3u;
   for (uint step = 0u; step < uMaxSteps; ++step) {
     WalkCell record = cells[cell];
@@ -218,8 +221,8 @@ float walk(uint tri, float entryT, vec3 o, vec3 d, float tNear, float tFar, floa
     float eOut[3] = float[3](fE[k], -v[k1], v[k]);
     uvec3 idOut = uvec3(fIds[k], fIds[k1], V);
     vec3 wOut = vec3(max(0.0, -eOut[1]), max(0.0, -eOut[2]), max(0.0, -eOut[0]));
-    float ws = wOut.x + wOut.y + wOut.z;
-    float t1 = t0, s1 = s0;
+    precise float ws = wOut.x + wOut.y + wOut.z;
+    precise float t1 = t0, s1 = s0;
     if (ws > 0.0) {
       wOut *= 1.0 / ws;
       t1 = wOut.x * fT[k] + wOut.y * fT[k1] + wOut.z * tv;
@@ -284,14 +287,14 @@ void main() {
     float reached = -3.4e38;
     bool first = true;
     for (uint e = range.x; e < range.y; ++e) {
-      vec2 entry = entryList[e];
-      float entryT = entry.y;
+      uvec2 entry = entryList[e];
+      float entryT = uintBitsToFloat(entry.y);
       if (entryT > tFar) break;
       if (entryT < reached - kEntryTolerance) continue;
       ++entries;
       if (!first) ++reentries;
       first = false;
-      reached = max(reached, walk(floatBitsToUint(entry.x), entryT, o, d, tNear, tFar, stopAlpha));
+      reached = max(reached, walk(entry.x, entryT, o, d, tNear, tFar, stopAlpha));
       if (opaque(stopAlpha)) {
         ++terminated;
         break;

@@ -160,12 +160,20 @@ double HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Fra
   if (config.integration == HaptIntegration::PsiTable)
     glBindTextureUnit(binding::texPsi, tables.psi().id());
   if (config.integration == HaptIntegration::Preint || config.integration == HaptIntegration::PreintWhole) {
-    const IntegrationTables::Preintegration table = tables.preintegration(
-        mesh, scene.array, scene.tf,
-        config.integration == HaptIntegration::Preint ? ppi::ScalarAxis::Adapted : ppi::ScalarAxis::Uniform, stats,
-        scene.interactive);
-    glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(table.axes));
+    const ppi::ScalarAxis axis =
+        config.integration == HaptIntegration::Preint ? ppi::ScalarAxis::Adapted : ppi::ScalarAxis::Uniform;
     const int slots = ppi::PreintegrationTable::shaderKnotSlots(frame.variant.nodeCount);
+    // A frame that may lag draws with the last table; one whose knots this variant cannot
+    // hold (the function lost nodes), or an adapted table under preint-whole's uniform
+    // reading, waits for the current one instead.
+    const auto usable = [&](const IntegrationTables::Preintegration& t) {
+      return int(t.table.knots().size()) <= slots && (axis == ppi::ScalarAxis::Adapted || t.table.knots().size() == 2);
+    };
+    const IntegrationTables::Preintegration last =
+        tables.preintegration(mesh, scene.array, scene.tf, axis, stats, scene.interactive);
+    const IntegrationTables::Preintegration table =
+        usable(last) ? last : tables.preintegration(mesh, scene.array, scene.tf, axis, stats, false);
+    glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(table.axes));
     const std::vector<glm::vec2> knots = table.table.shaderKnots(slots);
     glProgramUniform2fv(program.id(), program.uniform("uPreintKnots"), slots, &knots[0].x);
     glBindTextureUnit(binding::texPreint, table.texture.id());

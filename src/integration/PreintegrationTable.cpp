@@ -270,8 +270,9 @@ SegmentColor PreintegrationTable::lookup(double sFront, double sBack, double len
 }
 
 SegmentColor PreintegrationTable::integrate(double sFront, double sBack, double length) const {
-  if (sFront == sBack) return lookup(sFront, sBack, length);
-  const double lo = std::min(sFront, sBack), hi = std::max(sFront, sBack), perScalar = length / (hi - lo);
+  const double lo = std::min(sFront, sBack), hi = std::max(sFront, sBack);
+  if (!(lo < hi)) return lookup(sFront, sBack, length);  // one scalar, or NaN: no pieces to split
+  const double perScalar = length / (hi - lo);
   // The breakpoints strictly inside, in the direction of travel.
   auto first = std::upper_bound(breakpoints_.begin(), breakpoints_.end(), lo);
   auto last = std::lower_bound(breakpoints_.begin(), breakpoints_.end(), hi);

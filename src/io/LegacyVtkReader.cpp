@@ -1,6 +1,7 @@
 #include "io/LegacyVtkReader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -75,6 +76,8 @@ void checkLegacyVtkHeader(const std::string& path, double size, const std::strin
     std::istringstream ls(line);
     std::string key;
     ls >> key;
+    // VTK reads keywords in any case.
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return char(std::toupper(ch)); });
     if (lineNo == 3) ascii = key == "ASCII";
     if (counting) {
       if (key.empty()) continue;

@@ -44,6 +44,7 @@ const std::vector<std::string>& compositeStrategies() {
 struct IceTCompositor::State {
   IceTCommunicator comm = nullptr;
   IceTContext context = nullptr;
+  std::size_t probedFor = 0;  // the image size whose buffer headroom was checked
 };
 
 IceTCompositor::IceTCompositor(const std::string& strategy) : state_(new State) {
@@ -81,13 +82,15 @@ ImageRGBA IceTCompositor::composite(const MpiSession& mpi, const ImageRGBA& mine
   const auto t0 = Clock::now();
   // The headroom IceT's buffers need: its state images (the input, sparse copies for the
   // exchange, the result), taken and given back untouched, so only a limit can refuse it.
-  together(mpi, [&] {
+  // Once per image size: IceT keeps its buffers between frames.
+  if (mine.pixels.size() != state_->probedFor) together(mpi, [&] {
     const std::size_t bytes = std::size_t(kIceTImages) * mine.pixels.size() * sizeof(mine.pixels[0]);
     void* volatile probe = std::malloc(bytes);  // volatile: the compiler may not drop the pair
     const bool fits = probe != nullptr;
     std::free(probe);
     if (!fits)
       throw Error(outOfMemoryMessage("reserving IceT's " + std::to_string(bytes >> 20) + " MiB of compositing buffers"));
+    state_->probedFor = mine.pixels.size();
   });
   icetSetContext(state_->context);
   icetResetTiles();

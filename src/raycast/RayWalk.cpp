@@ -207,7 +207,12 @@ void RayWalk::crossSurfaces(const State& st, float t0, float t1, float s0, float
   std::size_t n = 0;
   const float invS = 1.f / (s1 - s0);
   for (std::size_t i = first; i < last && n < 16; ++i) hits[n++] = {(isoValues_[i] - s0) * invS, i};
-  std::sort(hits, hits + n);
+  // In the order the ray meets them; equal values in the order of travel through the
+  // sorted list (descending: last first), as hapt.frag and shaders/raycast_walk.comp.
+  const bool ascending = s1 > s0;
+  std::sort(hits, hits + n, [ascending](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : (ascending ? a.second < b.second : a.second > b.second);
+  });
   // Barycentric weights of the entry point (opposite edges) for the gradient.
   float wIn[3] = {std::max(0.f, -st.e[1]), std::max(0.f, -st.e[2]),
                   std::max(0.f, -st.e[0])};

@@ -202,16 +202,9 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   raycast::WalkCounters total;
   if (gpu) {
     if (!gl_) gl_ = std::make_unique<raycast::GlWalk>(config_.backend, config_.debug);
-    const auto t0 = Clock::now();
-    const int w = region.x1 - region.x0, h = region.empty() ? 0 : region.y1 - region.y0;
-    std::vector<raycast::WalkRay> rays(std::size_t(std::max(w, 0)) * std::size_t(std::max(h, 0)));
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::int64_t i = 0; i < std::int64_t(rays.size()); ++i)
-      rays[std::size_t(i)] = rayAt(region.x0 + int(i % w), region.y0 + int(i / w));
-    stats.addPhase("rays", secondsSince(t0));
-    if (!rays.empty())
+    if (!region.empty())
       gl_->trace(walk, scene, gradients, skipping ? (meshVersion_ << 32) + cullVersion_ : meshVersion_, cullVersion_,
-                 rays, region, image, total, stats);
+                 [&rayAt](int x, int y) { return rayAt(x, y); }, threads, region, image, total, stats);
     device += ", " + gl_->description();
   } else {
     device += traceCpu(walk, rayAt, region, threads, image, total, stats);

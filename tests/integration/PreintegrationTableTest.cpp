@@ -250,6 +250,9 @@ TEST(PreintegrationTable, AdaptedAxisPutsEveryBreakpointOnASample) {
     previous = a;
   }
   EXPECT_EQ(t.scalarToAxis(std::nan("")), 0.0);
+  // integrate() with a NaN end reads one texel (no pieces to split), as lookup() does.
+  const SegmentColor nan = t.integrate(std::nan(""), 0.6, 0.5);
+  EXPECT_EQ(nan.alpha, t.lookup(std::nan(""), 0.6, 0.5).alpha);
   // The shader's slots: padded with the last knot; too few slots is an error.
   const std::vector<glm::vec2> slots = t.shaderKnots(PreintegrationTable::shaderKnotSlots(5));
   ASSERT_EQ(slots.size(), 7u);

@@ -101,6 +101,9 @@ TEST_P(RaycastGpuGLTest, SameImageAndWalkAsTheCpuBackend) {
   s.light.diffuse = s.light.specular = 0;  // unlit: no gradients
   expectSame(s, "iso, unlit");
   s.volume = true;
+  // Two surfaces at one value: met in the same order by both walks in both directions.
+  s.isoSurfaces = {{0.5, {1, 0, 0}, 0.5}, {0.5, {0, 0, 1}, 0.5}};
+  expectSame(s, "iso, equal values");
   s.isoSurfaces.clear();
 
   // A transfer function that culls cells (transparent steps), then a time step.

@@ -56,6 +56,12 @@ GlWalk::GlWalk(const std::string& backend, bool debug) : state_(std::make_unique
   glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &state_->maxGroups[0]);
   glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 1, &state_->maxGroups[1]);
   glGetIntegerv(GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS, &state_->maxBlocks);
+  GLint bindings = 0;
+  glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &bindings);
+  if (bindings <= binding::ssboBoundary)
+    throw Error("raycast: --device gpu: this GL context has " + std::to_string(bindings) +
+                " shader storage buffer bindings (GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS); the walk binds up to " +
+                std::to_string(binding::ssboBoundary) + ": use --device cpu");
   // raycast_walk.comp reads up to 11 storage blocks (vertices, cells, boundary, rays,
   // entry ranges and list, image, counters, visible bytes, gradients).
   if (state_->maxBlocks < 11)
@@ -76,7 +82,7 @@ std::string GlWalk::description() const { return state_->context->description();
 bool GlWalk::software() const { return isSoftware(description()); }
 
 void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<glm::vec3>& gradients,
-                   std::uint64_t meshVersion, std::uint64_t cullVersion, const std::vector<WalkRay>& rays,
+                   std::uint64_t meshVersion, std::uint64_t cullVersion, const RayAt& rayAt, int threads,
                    const PixelRect& region, ImageRGBA& image, WalkCounters& counters, FrameStats& stats) {
   State& s = *state_;
   s.context->makeCurrent();
@@ -172,7 +178,7 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
   std::vector<std::vector<Entry>> hits;
   std::vector<GpuRay> chunkRays;
   std::vector<glm::uvec2> ranges;
-  std::vector<glm::vec2> list;
+  std::vector<glm::uvec2> list;
   std::vector<glm::vec4> colours;
   for (int row = 0; row < h; row += rowsPerChunk) {
     const int rows = std::min(rowsPerChunk, h - row);
@@ -181,9 +187,10 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     auto t0 = Clock::now();
     hits.resize(n);
     chunkRays.resize(n);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-      const WalkRay& r = rays[first + std::size_t(i)];
+      const WalkRay r = rayAt(region.x0 + int((first + std::size_t(i)) % std::size_t(w)),
+                              region.y0 + int((first + std::size_t(i)) / std::size_t(w)));
       chunkRays[std::size_t(i)] = {glm::vec4(r.o, r.tNear), glm::vec4(r.d, r.tFar), glm::vec4(r.stopAlpha, 0, 0, 0)};
       hits[std::size_t(i)].clear();
       if (r.tFar > r.tNear && !walk.drawsNothing()) walk.entries().entering(r.o, r.d, r.tFar, hits[std::size_t(i)]);
@@ -193,14 +200,13 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     for (std::size_t i = 0; i < n; ++i) {
       ranges[i].x = std::uint32_t(list.size());
       for (const Entry& e : hits[i]) {
-        float bits;
-        const std::uint32_t tri = std::uint32_t(e.triangle);
-        std::memcpy(&bits, &tri, sizeof bits);
-        list.emplace_back(bits, e.t);
+        std::uint32_t tBits;
+        std::memcpy(&tBits, &e.t, sizeof tBits);
+        list.emplace_back(std::uint32_t(e.triangle), tBits);
       }
       ranges[i].y = std::uint32_t(list.size());
     }
-    if (list.empty()) list.emplace_back(0.f, 0.f);
+    if (list.empty()) list.emplace_back(0u, 0u);
     fits(where + ": a chunk's entry list (" + std::to_string(list.size()) + " x 8 bytes)",
          bufferBytes(list.size(), 8));
     entrySeconds += secondsSince(t0);
@@ -209,7 +215,7 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     DebugGroup group("raycast: walk (gpu)");
     GLBuffer rayBuffer = makeDynamicBuffer(chunkRays.data(), n * sizeof(GpuRay), "raycast rays");
     GLBuffer rangeBuffer = makeDynamicBuffer(ranges.data(), n * sizeof(glm::uvec2), "raycast entry ranges");
-    GLBuffer listBuffer = makeDynamicBuffer(list.data(), list.size() * sizeof(glm::vec2), "raycast entries");
+    GLBuffer listBuffer = makeDynamicBuffer(list.data(), list.size() * sizeof(glm::uvec2), "raycast entries");
     GLBuffer imageBuffer = makeDynamicBuffer(nullptr, n * sizeof(glm::vec4), "raycast image");
     const std::vector<std::uint32_t> zero(2 * kCounters, 0);
     GLBuffer counterBuffer = makeDynamicBuffer(zero.data(), zero.size() * 4, "raycast counters");
@@ -237,7 +243,7 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     for (int k = 0; k < kCounters; ++k)
       *fields[k] += std::uint64_t(c[std::size_t(2 * k)]) | (std::uint64_t(c[std::size_t(2 * k + 1)]) << 32);
   }
-  stats.addPhase("entries", entrySeconds);
+  stats.addPhase("rays + entries", entrySeconds);
   stats.addPhase("walk (gpu)", walkSeconds);
 }
 

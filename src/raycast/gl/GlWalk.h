@@ -11,6 +11,7 @@
 // buffers stay small whatever the image size; the mesh's buffers must fit the context's
 // limits (an Error naming the buffer, its size and the limit otherwise).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,12 +36,13 @@ public:
   // True when the context is a software rasterizer (llvmpipe, softpipe, swrast).
   bool software() const;
 
-  // Walks one ray per pixel of `region` (rays[i] for pixel region.x0 + i % w, region.y0 +
-  // i / w, w = the region's width) into `image`. The mesh is uploaded when `meshVersion`
-  // changes, the visible bytes when `cullVersion` does. `gradients`: per vertex, empty
-  // unless lit surfaces need them.
+  // Pixel (x, y)'s ray (thread-safe; called per chunk on `threads` OpenMP threads).
+  using RayAt = std::function<WalkRay(int x, int y)>;
+  // Walks one ray per pixel of `region` into `image`. The mesh is uploaded when
+  // `meshVersion` changes, the visible bytes when `cullVersion` does. `gradients`: per
+  // vertex, empty unless lit surfaces need them.
   void trace(const RayWalk& walk, const Scene& scene, const std::vector<glm::vec3>& gradients,
-             std::uint64_t meshVersion, std::uint64_t cullVersion, const std::vector<WalkRay>& rays,
+             std::uint64_t meshVersion, std::uint64_t cullVersion, const RayAt& rayAt, int threads,
              const PixelRect& region, ImageRGBA& image, WalkCounters& counters, FrameStats& stats);
 
   static constexpr std::size_t kChunkPixels = std::size_t(256) * 256;
