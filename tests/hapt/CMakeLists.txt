@@ -6,7 +6,7 @@ ptvr_add_test(hapt_variant_test LABELS cpu SOURCES HaptVariantTest.cpp LIBS ptvr
 # The GLSL mirrors (Ψ, classification) against the C++ on one table of inputs, and the
 # renderer against analytic images; once per headless backend.
 ptvr_add_test(hapt_gl_test LABELS gl
-  SOURCES HaptShaderGLTest.cpp HaptRendererGLTest.cpp
+  SOURCES HaptShaderGLTest.cpp HaptRendererGLTest.cpp HaptFrameGLTest.cpp
   LIBS ptvr_hapt ptvr_hapt_math ptvr_integration ptvr_gl ptvr_sort ptvr_sort_gl ptvr_reference ptvr_io)
 if(PTVR_BUILD_BENCHMARKS)
   # Not a test: per-phase timings on a Kuhn-split grid (`ptvr_hapt_bench [n] [frames]`).
