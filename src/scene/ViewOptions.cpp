@@ -81,7 +81,17 @@ Scene makeSceneFor(Scene scene, const Bounds& b, std::size_t cellCount, const st
     scene.tf.rescale(lo, hi);
   } else if (isPreset) {
     const auto r = range();
-    scene.tf.rescale(r.lo, r.hi);
+    // A constant array (lo = hi) would put every breakpoint of the preset on its one value:
+    // a step there, which rounding of the interpolated scalar crosses at random (speckle).
+    // The preset is centred on the value instead, ±1% of it (or of 1), so that float
+    // rounding of the scalar (~1e-7 of it) moves it by ~1e-5 of the preset: the volume
+    // shows the preset's middle.
+    if (r.lo == r.hi) {
+      const double half = std::max(std::abs(double(r.lo)), 1.0) * 1e-2;
+      scene.tf.rescale(double(r.lo) - half, double(r.hi) + half);
+    } else {
+      scene.tf.rescale(r.lo, r.hi);
+    }
   }
   if (t.unitDistance) {
     scene.tf.setUnitDistance(*t.unitDistance);

@@ -1,11 +1,11 @@
 ptvr_add_test(raycast_renderer_test LABELS cpu
   SOURCES RaycastRendererTest.cpp
-  LIBS ptvr_raycast ptvr_reference)
+  LIBS ptvr_raycast ptvr_reference ptvr_scene)
 # The same tests through the GL compute backend (--device gpu, EGL): against the same
 # reference with the same bounds.
 ptvr_add_test(raycast_gpu_test LABELS gl PREFIX "gpu."
   SOURCES RaycastRendererTest.cpp RaycastStabilityTest.cpp
-  LIBS ptvr_raycast ptvr_reference ptvr_image)
+  LIBS ptvr_raycast ptvr_reference ptvr_image ptvr_scene)
 target_compile_definitions(raycast_gpu_test PRIVATE PTVR_RAYCAST_TEST_GPU)
 target_include_directories(raycast_gpu_test PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}")
 # The GL compute walk against the CPU walk on every headless backend: images within

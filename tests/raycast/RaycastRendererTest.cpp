@@ -21,6 +21,7 @@
 #include "raycast/RaycastParams.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Counters.h"
+#include "scene/ViewOptions.h"
 
 namespace ptvr {
 namespace {
@@ -219,6 +220,26 @@ TEST(RaycastRendererTest, CountersAndTransparentCells) {
   EXPECT_GT(counterOf(culled, counter::kBoundaryEntries), 0);
   EXPECT_LE(diff(img, reference(t)).maxAbs, 1e-5);
   EXPECT_LE(diff(img, steppedImg).maxAbs, 1e-5);
+}
+
+// A constant array under a preset (`ptvr render` of an array that `ptvr info` calls
+// CONSTANT): the preset is centred on the value (scene/ViewOptions.cpp), so the image is
+// the preset's middle everywhere, as the reference draws it, not a step at the value that
+// float rounding of the interpolated scalar crosses at random (it was speckled: RMSE 0.14
+// against the reference on Oxygen Post's Density).
+TEST(RaycastRendererTest, AConstantArrayRendersAsOneColour) {
+  const TetMesh mesh = cubeGridMesh({4, 4, 4}, {-1, -1, -1}, 0.5, [](int, int, int) { return true; },
+                                    [](const glm::dvec3&) { return 1.0; });
+  scene::ViewOptions view;
+  view.size = "40,30";
+  view.camera.azimuth = 30;
+  view.camera.elevation = 20;
+  const Scene s = scene::makeScene(mesh, view);
+  EXPECT_LT(s.tf.lo(), 1.0);
+  EXPECT_GT(s.tf.hi(), 1.0);
+  const Diff d = diff(raycast(s), reference(s));
+  std::printf("RAYCAST constant array: max %.3g rmse %.3g\n", d.maxAbs, d.rmse);
+  EXPECT_LE(d.maxAbs, 1e-5);
 }
 
 TEST(RaycastRendererTest, ParamsAreDeclaredAndChecked) {
