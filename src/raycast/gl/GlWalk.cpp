@@ -30,12 +30,6 @@ struct GpuRay {
   glm::vec4 oNear, dFar, extra;
 };
 
-bool isSoftware(const std::string& description) {
-  for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
-    if (description.find(name) != std::string::npos) return true;
-  return false;
-}
-
 }  // namespace
 
 struct GlWalk::State {
@@ -79,7 +73,6 @@ GlWalk::~GlWalk() {
 }
 
 std::string GlWalk::description() const { return state_->context->description(); }
-bool GlWalk::software() const { return isSoftware(description()); }
 
 void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<glm::vec3>& gradients,
                    std::uint64_t meshVersion, std::uint64_t cullVersion, const RayAt& rayAt, int threads,

@@ -33,8 +33,6 @@ public:
 
   // "GL_VENDOR / GL_RENDERER / GL_VERSION" of the context.
   std::string description() const;
-  // True when the context is a software rasterizer (llvmpipe, softpipe, swrast).
-  bool software() const;
 
   // Pixel (x, y)'s ray (thread-safe; called per chunk on `threads` OpenMP threads).
   using RayAt = std::function<WalkRay(int x, int y)>;
