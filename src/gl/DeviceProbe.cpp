@@ -22,6 +22,14 @@ std::string probeGlRenderer(const std::string& backend) {
   return probed[backend] = renderer;
 }
 
+GlDevice probeGlDevice(const std::string& backend) {
+  GlDevice d;
+  d.renderer = backend == "osmesa" ? std::string("OSMesa") : probeGlRenderer(backend);
+  d.software = backend == "osmesa" || d.renderer.empty() || isSoftwareRasterizer(d.renderer);
+  d.words = d.renderer.empty() ? "no GL device could be opened (" + backend + ")" : "GL is " + d.renderer;
+  return d;
+}
+
 bool isSoftwareRasterizer(const std::string& glRenderer) {
   for (const char* name : {"llvmpipe", "softpipe", "swrast"})
     if (glRenderer.find(name) != std::string::npos) return true;

@@ -12,4 +12,12 @@ std::string probeGlRenderer(const std::string& backend);
 // True for Mesa's software rasterizers (llvmpipe, softpipe, swrast).
 bool isSoftwareRasterizer(const std::string& glRenderer);
 
+// What a backend's GL device is, for the choices made by it.
+struct GlDevice {
+  std::string renderer;  // GL_RENDERER; "OSMesa" for that backend; "" when none could be opened
+  bool software = true;  // a software rasterizer, OSMesa, or no GL at all
+  std::string words;     // "GL is <renderer>", or "no GL device could be opened (<backend>)"
+};
+GlDevice probeGlDevice(const std::string& backend);
+
 }  // namespace ptvr

@@ -157,14 +157,14 @@ std::string RaycastRenderer::chooseDevice(bool& gpu) const {
     case RaycastDevice::Gpu: gpu = true; return "device gpu (--device gpu)";
     case RaycastDevice::Auto: break;
   }
-  const std::string gl = config_.backend == "osmesa" ? std::string("OSMesa") : probeGlRenderer(config_.backend);
-  gpu = !gl.empty() && config_.backend != "osmesa" && !isSoftwareRasterizer(gl);
-  if (gl.empty()) return "device cpu (--device auto: no GL device could be opened on " + config_.backend + ")";
+  const GlDevice gl = probeGlDevice(config_.backend);
+  gpu = !gl.software;
+  if (gl.renderer.empty()) return "device cpu (--device auto: " + gl.words + ")";
   if (!gpu)
-    return "device cpu (--device auto: GL is " + gl +
+    return "device cpu (--device auto: " + gl.words +
            ", a software rasterizer, where the CPU walk measured 2.5-2.7x faster than the compute walk: "
            "bench/README.md, \"raycast\")";
-  return "device gpu (--device auto: GL is " + gl + ", a GPU)";
+  return "device gpu (--device auto: " + gl.words + ", a GPU)";
 }
 
 ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {

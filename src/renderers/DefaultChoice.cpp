@@ -55,10 +55,9 @@ RendererChoice chooseDefaultRenderer(const RendererOptions& options) {
     return RendererRegistry::instance().entries().count(name) && (allowed.empty() || allowed.count(name));
   };
 
-  const std::string gl = options.backend == "osmesa" ? std::string("OSMesa") : probeGlRenderer(options.backend);
-  const bool software = options.backend == "osmesa" || gl.empty() || isSoftwareRasterizer(gl);
-  const std::string device = gl.empty() ? "no GL device could be opened (" + options.backend + ")"
-                                        : "GL is " + gl;
+  const GlDevice gl = probeGlDevice(options.backend);
+  const bool software = gl.software;
+  const std::string& device = gl.words;
   if (software && may("raycast"))
     return {"raycast", device + ", a software rasterizer: raycast's CPU walk is the fastest exact renderer "
                                 "there (bench/README.md, \"The default renderer\")"};
