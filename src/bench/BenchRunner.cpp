@@ -26,6 +26,11 @@
 namespace ptvr::bench {
 
 namespace fs = std::filesystem;
+std::unique_ptr<Renderer> BenchConfig::rendererFor(const BenchMode& mode) const {
+  return makeRenderer ? makeRenderer(mode.renderer, mode.options)
+                      : RendererRegistry::instance().create(mode.renderer, mode.options);
+}
+
 namespace {
 
 std::string fileName(std::string mode) {
@@ -60,8 +65,7 @@ ModeResult runMode(const BenchMode& mode, const Scene& scene, const ImageRGBA& r
   r.params = mode.options.params;
   r.isReference = false;
   try {
-    auto renderer = config.makeRenderer ? config.makeRenderer(mode.renderer, mode.options)
-                                        : RendererRegistry::instance().create(mode.renderer, mode.options);
+    auto renderer = config.rendererFor(mode);
     const int frames = std::max(1, config.frames);
     std::vector<double> totals;
     std::map<std::string, std::vector<double>> phaseTimes;
@@ -169,8 +173,7 @@ ModeResult runPlayback(const BenchMode& mode, std::size_t prefetch, const Series
   r.sorter = mode.options.sorter;
   r.params = mode.options.params;
   try {
-    auto renderer = config.makeRenderer ? config.makeRenderer(mode.renderer, mode.options)
-                                        : RendererRegistry::instance().create(mode.renderer, mode.options);
+    auto renderer = config.rendererFor(mode);
     PlayerConfig pc;
     pc.prefetch = prefetch;
     pc.onError = OnError::Skip;

@@ -32,6 +32,8 @@ struct BenchConfig {
   // others through agreeOnStep (play/Player.h's PlayerConfig::agreeOnStep).
   std::function<std::unique_ptr<Renderer>(const std::string& renderer, const RendererOptions&)> makeRenderer;
   std::function<std::string(const std::string& error)> agreeOnStep;
+  // `mode`'s renderer: makeRenderer's, or the registry's without one.
+  std::unique_ptr<Renderer> rendererFor(const BenchMode& mode) const;
   bool writesFiles = true;  // false on MPI ranks other than 0: no images, no cache
 };
 
