@@ -133,11 +133,11 @@ int renderDistributed(const mpi::MpiSession& session, const scene::ViewOptions& 
       const mpi::RankReport& rr = frame.ranks[r];
       os << "  rank " << r << ": " << std::setprecision(0) << rr.bricks << " bricks, " << rr.cells << " cells, load "
          << std::setprecision(2) << rr.loadSeconds * 1e3 << " ms";
-      if (rr.redistributed)
-        os << " (read " << rr.readSeconds * 1e3 << " ms, clip " << rr.clipSeconds * 1e3 << " ms, exchange "
-           << rr.exchangeSeconds * 1e3 << " ms; cells read " << std::setprecision(0) << rr.cellsRead
-           << ", clipped " << rr.cellsClipped << ", sent " << rr.cellsSent << " with " << rr.verticesSent
-           << " vertices, " << rr.bytesSent << " bytes)" << std::setprecision(2);
+      if (const auto& red = rr.redistribution)
+        os << " (read " << red->readSeconds * 1e3 << " ms, clip " << red->clipSeconds * 1e3 << " ms, exchange "
+           << red->exchangeSeconds * 1e3 << " ms; cells read " << std::setprecision(0) << red->cellsRead
+           << ", clipped " << red->cellsClipped << ", sent " << red->cellsSent << " with " << red->verticesSent
+           << " vertices, " << red->bytesSent << " bytes)" << std::setprecision(2);
       os << ", render " << rr.renderSeconds * 1e3 << " ms\n";
     }
     os << "  composite " << std::setw(10) << frame.composite.seconds * 1e3 << " ms (IceT "

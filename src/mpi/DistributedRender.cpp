@@ -30,7 +30,7 @@ struct Share {
   MeshSummary summary;
   bricks::BudgetOptions budget;
   std::size_t cells = 0;  // this rank's
-  RankReport redistribution;  // its redistribution fields, from a .pvtu
+  std::optional<RedistributionStats> redistribution;  // from a .pvtu
 };
 
 // From one file or a brick cache: every rank has the same partition, and owns a k-d subtree
@@ -96,15 +96,7 @@ Share shareOfPieces(const MpiSession& mpi, const scene::ViewOptions& view, bool 
   ro.firstArrayOnly = view.mesh.array.empty();
   auto r = std::make_shared<Redistributed>(redistributePvtu(mpi, view.mesh.path, ro));
   share.summary = r->summary;
-  share.redistribution.redistributed = true;
-  share.redistribution.readSeconds = r->readSeconds;
-  share.redistribution.clipSeconds = r->cutSeconds;
-  share.redistribution.exchangeSeconds = r->exchangeSeconds;
-  share.redistribution.cellsRead = r->cellsRead;
-  share.redistribution.cellsClipped = r->cellsClipped;
-  share.redistribution.cellsSent = r->cellsSent;
-  share.redistribution.verticesSent = r->verticesSent;
-  share.redistribution.bytesSent = r->bytesSent;
+  share.redistribution = r->stats;
   share.budget = view.rendererOptions.bricks.given() ? view.rendererOptions.bricks
                                                      : defaultBudget(r->summary.cells, mpi.size());
   share.cells = r->mesh.cellCount();
@@ -173,16 +165,17 @@ DistributedFrame renderDistributed(const MpiSession& mpi, const scene::ViewOptio
   const std::vector<double> cells = mpi.gather(double(share.cells));
   const std::vector<double> render = mpi.gather(renderSeconds);
   const std::vector<double> load = mpi.gather(loadSeconds);
-  const RankReport& red = share.redistribution;
-  const double mine[] = {red.readSeconds, red.clipSeconds, red.exchangeSeconds, red.cellsRead,
-                         red.cellsClipped,  red.cellsSent,  red.verticesSent,   red.bytesSent};
-  std::vector<std::vector<double>> all;
-  for (double v : mine) all.push_back(mpi.gather(v));
+  // Every rank has a redistribution or none does (the input decides).
+  std::vector<std::vector<double>> redistribution;
+  if (share.redistribution)
+    for (const auto field : RedistributionStats::kFields) redistribution.push_back(mpi.gather(*share.redistribution.*field));
   for (std::size_t r = 0; r < bricks.size(); ++r) {
-    RankReport rr{bricks[r], cells[r], render[r], load[r], red.redistributed};
-    double* fields[] = {&rr.readSeconds, &rr.clipSeconds,  &rr.exchangeSeconds, &rr.cellsRead,
-                        &rr.cellsClipped, &rr.cellsSent,   &rr.verticesSent,    &rr.bytesSent};
-    for (std::size_t k = 0; k < all.size(); ++k) *fields[k] = all[k][r];
+    RankReport rr{bricks[r], cells[r], render[r], load[r], std::nullopt};
+    if (share.redistribution) {
+      rr.redistribution.emplace();
+      for (std::size_t k = 0; k < redistribution.size(); ++k)
+        (*rr.redistribution).*RedistributionStats::kFields[k] = redistribution[k][r];
+    }
     out.ranks.push_back(rr);
   }
   return out;

@@ -5,12 +5,14 @@
 // draws the bricks of its subtree (mpi/RankRegions.h) into premultiplied float RGBA, and
 // IceT composites the images in the ranks' front-to-back order; rank 0 has the image.
 // Errors on any rank end every rank with the first one's message (naming its rank).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/Image.h"
 #include "mpi/IceTComposite.h"
 #include "mpi/MpiSession.h"
+#include "mpi/Redistribute.h"
 #include "render/FrameStats.h"
 #include "render/Scene.h"
 #include "scene/ViewOptions.h"
@@ -19,12 +21,8 @@ namespace ptvr::mpi {
 
 struct RankReport {
   double bricks = 0, cells = 0, renderSeconds = 0, loadSeconds = 0;
-  // A .pvtu's redistribution (part of the load): reading the pieces, clipping at the
-  // ranks' planes, the exchange; the cells read and after clipping, and what this rank
-  // sent to the others (all 0 without one).
-  bool redistributed = false;
-  double readSeconds = 0, clipSeconds = 0, exchangeSeconds = 0;
-  double cellsRead = 0, cellsClipped = 0, cellsSent = 0, verticesSent = 0, bytesSent = 0;
+  // A .pvtu's redistribution (part of the load); absent without one.
+  std::optional<RedistributionStats> redistribution;
 };
 
 struct DistributedFrame {

@@ -131,7 +131,7 @@ void unpackInto(const char* p, TetMesh& into) {
 // Sends each rank its leaf's cells (MPI_Alltoallv) and welds what arrives into one mesh;
 // `out` gets what this rank sent to the others (bytes, cells, vertices).
 TetMesh exchange(const MpiSession& mpi, std::vector<TetMesh>& leaves, const glm::dvec3& origin,
-                 const std::vector<std::string>& names, const std::string& path, Redistributed& out) {
+                 const std::vector<std::string>& names, const std::string& path, RedistributionStats& out) {
   const int n = mpi.size();
   const auto un = static_cast<std::size_t>(n);
   std::vector<std::vector<char>> packed(un);
@@ -225,7 +225,7 @@ Redistributed redistributePvtu(const MpiSession& mpi, const std::string& path, c
   // A rank whose read failed before the origin's collective joins it now.
   if (!collectiveDone) chooseOrigin(Bounds{});
   if (const std::string first = mpi.agreeOnError(readError); !first.empty()) throw Error(first);
-  out.readSeconds = secondsSince(t0);
+  out.stats.readSeconds = secondsSince(t0);
 
   // Every rank has the arrays by name (a rank without pieces takes rank 0's).
   int count = int(local.arrays.size());
@@ -250,7 +250,7 @@ Redistributed redistributePvtu(const MpiSession& mpi, const std::string& path, c
   // The whole mesh's summary: the cells read, the bounds, each array's range.
   out.summary.sourcePath = path;
   out.summary.bounds = world;
-  out.cellsRead = double(local.cellCount());
+  out.stats.cellsRead = double(local.cellCount());
   unsigned long long cells = local.cellCount(), allCells = 0, verts = local.vertexCount(), allVerts = 0;
   MPI_Allreduce(&cells, &allCells, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
   MPI_Allreduce(&verts, &allVerts, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
@@ -275,13 +275,13 @@ Redistributed redistributePvtu(const MpiSession& mpi, const std::string& path, c
   std::vector<TetMesh> leaves(un);
   RankTree{mpi, out.ranks, leaves}.split(0, 0, n, glm::vec3(world.lo - origin), glm::vec3(world.hi - origin),
                                           std::move(local));
-  out.cutSeconds = secondsSince(t0);
+  out.stats.clipSeconds = secondsSince(t0);
 
   // Each leaf's cells to its rank.
   t0 = Clock::now();
-  for (const TetMesh& leaf : leaves) out.cellsClipped += double(leaf.cellCount());
-  out.mesh = exchange(mpi, leaves, origin, names, path, out);
-  out.exchangeSeconds = secondsSince(t0);
+  for (const TetMesh& leaf : leaves) out.stats.cellsClipped += double(leaf.cellCount());
+  out.mesh = exchange(mpi, leaves, origin, names, path, out.stats);
+  out.stats.exchangeSeconds = secondsSince(t0);
   // The ranks' boxes carry their cells, for the report and rankOrder.
   const std::vector<double> each = mpi.gather(double(out.mesh.cellCount()));
   for (std::size_t r = 0; r < each.size(); ++r) out.ranks.bricks[r].cells = std::size_t(each[r]);

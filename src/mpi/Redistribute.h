@@ -18,14 +18,25 @@
 
 namespace ptvr::mpi {
 
+// What one rank's redistribution did, for --stats: reading its pieces, clipping at the
+// ranks' planes and the exchange; its cells as read and after clipping; what it sent to
+// the other ranks.
+struct RedistributionStats {
+  double readSeconds = 0, clipSeconds = 0, exchangeSeconds = 0;
+  double cellsRead = 0, cellsClipped = 0, cellsSent = 0, verticesSent = 0, bytesSent = 0;
+  // Every field, for gathering them over the ranks.
+  static constexpr double RedistributionStats::*kFields[] = {
+      &RedistributionStats::readSeconds,  &RedistributionStats::clipSeconds, &RedistributionStats::exchangeSeconds,
+      &RedistributionStats::cellsRead,    &RedistributionStats::cellsClipped, &RedistributionStats::cellsSent,
+      &RedistributionStats::verticesSent, &RedistributionStats::bytesSent};
+};
+
 struct Redistributed {
   TetMesh mesh;                 // this rank's leaf of the tree
   bricks::BrickPartition ranks; // the tree over the ranks: brick r is rank r's box (no meshes)
   MeshSummary summary;          // the whole mesh: bounds, the cells read, arrays and ranges
   std::size_t piecesRead = 0;
-  double cellsRead = 0, cellsClipped = 0;  // this rank's cells as read, and after clipping at the ranks' planes
-  double bytesSent = 0, cellsSent = 0, verticesSent = 0;  // to the other ranks
-  double readSeconds = 0, cutSeconds = 0, exchangeSeconds = 0;
+  RedistributionStats stats;
 };
 
 // A collective; throws Error (on every rank alike) when a rank cannot read its pieces.
