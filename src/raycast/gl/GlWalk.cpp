@@ -36,12 +36,19 @@ struct GlWalk::State {
   std::unique_ptr<Context> context;
   BufferLimits limits;
   GLint maxGroups[2] = {0, 0};
-  GLint maxBlocks = 0;
   SceneUniforms uniforms{{"raycast", "raycast"}};
   ProgramCache programs;
   GLBuffer vertices, cells, boundary, visible, gradients;
   std::uint64_t meshVersion = ~std::uint64_t(0), cullVersion = ~std::uint64_t(0);
   std::size_t gradientCount = 0;
+
+  // The walk mesh, the visible bytes and the gradients, each when it changed (`where`
+  // names the mesh in the size errors).
+  void upload(const RayWalk& walk, const std::vector<glm::vec3>& gradientValues, std::uint64_t newMeshVersion,
+              std::uint64_t newCullVersion, const std::string& where);
+  // The scene's uniform blocks, its program variant and uniforms, and the mesh's buffers
+  // bound; returns the program.
+  const Program& bind(const RayWalk& walk, const Scene& scene, bool lit, FrameStats& stats);
 };
 
 GlWalk::GlWalk(const std::string& backend, bool debug) : state_(std::make_unique<State>()) {
@@ -49,17 +56,18 @@ GlWalk::GlWalk(const std::string& backend, bool debug) : state_(std::make_unique
   state_->limits = queryBufferLimits();
   glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &state_->maxGroups[0]);
   glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 1, &state_->maxGroups[1]);
-  glGetIntegerv(GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS, &state_->maxBlocks);
+  GLint maxBlocks = 0;
+  glGetIntegerv(GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS, &maxBlocks);
   GLint bindings = 0;
   glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &bindings);
-  if (bindings <= binding::ssboBoundary)
+  if (bindings <= GLint(binding::ssboBoundary))
     throw Error("raycast: --device gpu: this GL context has " + std::to_string(bindings) +
                 " shader storage buffer bindings (GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS); the walk binds up to " +
                 std::to_string(binding::ssboBoundary) + ": use --device cpu");
   // raycast_walk.comp reads up to 11 storage blocks (vertices, cells, boundary, rays,
   // entry ranges and list, image, counters, visible bytes, gradients).
-  if (state_->maxBlocks < 11)
-    throw Error("raycast: --device gpu: this GL context allows " + std::to_string(state_->maxBlocks) +
+  if (maxBlocks < 11)
+    throw Error("raycast: --device gpu: this GL context allows " + std::to_string(maxBlocks) +
                 " shader storage blocks in a compute shader (GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS); the walk "
                 "needs 11: use --device cpu");
 }
@@ -74,60 +82,62 @@ GlWalk::~GlWalk() {
 
 std::string GlWalk::description() const { return state_->context->description(); }
 
-void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<glm::vec3>& gradients,
-                   std::uint64_t meshVersion, std::uint64_t cullVersion, const RayAt& rayAt, int threads,
-                   const PixelRect& region, ImageRGBA& image, WalkCounters& counters, FrameStats& stats) {
-  State& s = *state_;
-  s.context->makeCurrent();
+namespace {
+
+// A buffer of `what` must fit one storage block; the advice is raycast's.
+void fits(const std::string& what, std::size_t bytes, std::size_t limit) {
+  checkBufferFits(what, bytes, limit, "GL_MAX_SHADER_STORAGE_BLOCK_SIZE",
+                  "use --device cpu (no buffer limit), or a budget (--gpu-memory, --brick-cells) that draws "
+                  "the mesh in bricks that fit");
+}
+
+}  // namespace
+
+void GlWalk::State::upload(const RayWalk& walk, const std::vector<glm::vec3>& gradientValues,
+                           std::uint64_t newMeshVersion, std::uint64_t newCullVersion, const std::string& where) {
   const WalkMesh& mesh = walk.mesh();
-  const std::string where = "raycast: --device gpu: " +
-                            (scene.mesh->sourcePath.empty() ? std::string("<memory>") : scene.mesh->sourcePath);
-  const std::size_t limit = s.limits.maxShaderStorageBlockSize;
-  const auto fits = [limit](const std::string& what, std::size_t bytes) {
-    checkBufferFits(what, bytes, limit, "GL_MAX_SHADER_STORAGE_BLOCK_SIZE",
-                    "use --device cpu (no buffer limit), or a budget (--gpu-memory, --brick-cells) that draws "
-                    "the mesh in bricks that fit");
-  };
-  if (meshVersion != s.meshVersion) {
+  const std::size_t limit = limits.maxShaderStorageBlockSize;
+  if (newMeshVersion != meshVersion) {
     fits(where + ": the walk's vertex buffer (" + std::to_string(mesh.vertices.size()) + " x 16 bytes)",
-         bufferBytes(mesh.vertices.size(), 16));
+         bufferBytes(mesh.vertices.size(), 16), limit);
     fits(where + ": the walk's cell buffer (" + std::to_string(mesh.cells.size()) + " x 32 bytes)",
-         bufferBytes(mesh.cells.size(), 32));
+         bufferBytes(mesh.cells.size(), 32), limit);
     fits(where + ": the boundary buffer (" + std::to_string(mesh.boundary.size()) + " x 16 bytes)",
-         bufferBytes(mesh.boundary.size(), 16));
+         bufferBytes(mesh.boundary.size(), 16), limit);
     std::vector<glm::uvec4> tris(mesh.boundary.size());
     for (std::size_t i = 0; i < tris.size(); ++i) {
       const auto& b = mesh.boundary[i];
       tris[i] = {b.v[0], b.v[1], b.v[2], (std::uint32_t(b.cell) << 2) | std::uint32_t(b.face)};
     }
-    s.vertices = makeDynamicBuffer(mesh.vertices.data(), mesh.vertices.size() * 16, "raycast vertices");
-    s.cells = makeDynamicBuffer(mesh.cells.data(), mesh.cells.size() * 32, "raycast cells");
-    s.boundary = makeDynamicBuffer(tris.data(), tris.size() * 16, "raycast boundary");
-    s.meshVersion = meshVersion;
-    s.gradientCount = 0;
+    vertices = makeDynamicBuffer(mesh.vertices.data(), mesh.vertices.size() * 16, "raycast vertices");
+    cells = makeDynamicBuffer(mesh.cells.data(), mesh.cells.size() * 32, "raycast cells");
+    boundary = makeDynamicBuffer(tris.data(), tris.size() * 16, "raycast boundary");
+    meshVersion = newMeshVersion;
+    gradientCount = 0;
   }
-  if (cullVersion != s.cullVersion) {
+  if (newCullVersion != cullVersion) {
     const std::vector<std::uint8_t>& bytes = walk.visible();
     std::vector<std::uint8_t> padded(bytes.size() + 4 - bytes.size() % 4, 0);
     std::copy(bytes.begin(), bytes.end(), padded.begin());
-    fits(where + ": the visible-cell buffer (" + std::to_string(bytes.size()) + " bytes)", padded.size());
-    s.visible = makeDynamicBuffer(padded.data(), padded.size(), "raycast visible cells");
-    s.cullVersion = cullVersion;
+    fits(where + ": the visible-cell buffer (" + std::to_string(bytes.size()) + " bytes)", padded.size(), limit);
+    visible = makeDynamicBuffer(padded.data(), padded.size(), "raycast visible cells");
+    cullVersion = newCullVersion;
   }
-  if (!gradients.empty() && s.gradientCount != gradients.size()) {
-    fits(where + ": the gradient buffer (" + std::to_string(gradients.size()) + " x 16 bytes)",
-         bufferBytes(gradients.size(), 16));
-    std::vector<glm::vec4> g(gradients.size());
-    for (std::size_t i = 0; i < g.size(); ++i) g[i] = glm::vec4(gradients[i], 0.f);
-    s.gradients = makeDynamicBuffer(g.data(), g.size() * 16, "raycast gradients");
-    s.gradientCount = gradients.size();
+  if (!gradientValues.empty() && gradientCount != gradientValues.size()) {
+    fits(where + ": the gradient buffer (" + std::to_string(gradientValues.size()) + " x 16 bytes)",
+         bufferBytes(gradientValues.size(), 16), limit);
+    std::vector<glm::vec4> g(gradientValues.size());
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = glm::vec4(gradientValues[i], 0.f);
+    gradients = makeDynamicBuffer(g.data(), g.size() * 16, "raycast gradients");
+    gradientCount = gradientValues.size();
   }
+}
 
+const Program& GlWalk::State::bind(const RayWalk& walk, const Scene& scene, bool lit, FrameStats& stats) {
   // The variant: the transfer function's and the surfaces' counts, as hapt's.
-  const int nodes = s.uniforms.uploadTransferFunction(scene.tf, s.limits);
+  const int nodes = uniforms.uploadTransferFunction(scene.tf, limits);
   const std::vector<IsoSurface> sorted = sortedIsoSurfaces(scene.isoSurfaces);
-  s.uniforms.uploadIsoSurfaces(sorted, s.limits, stats);
-  const bool lit = !gradients.empty();
+  uniforms.uploadIsoSurfaces(sorted, limits, stats);
   const bool volume = scene.volume && !scene.tf.nodes().empty();
   std::vector<std::string> defines = {"HAPT_NODE_COUNT " + std::to_string(nodes)};
   if (!sorted.empty()) defines.push_back("HAPT_ISO_COUNT " + std::to_string(sorted.size()));
@@ -136,7 +146,7 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
   std::string variant;
   for (const auto& d : defines) variant += d + ";";
   const Program& program =
-      s.programs.get(variant, [&] { return ProgramDesc{.compute = "raycast_walk.comp", .defines = defines}; });
+      programs.get(variant, [&] { return ProgramDesc{.compute = "raycast_walk.comp", .defines = defines}; });
   program.use();
   const GLuint id = program.id();
   glProgramUniform1ui(id, program.uniform("uMaxSteps"), GLuint(std::min<std::size_t>(walk.maxSteps(), 0xffffffffu)));
@@ -148,16 +158,29 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     const glm::dvec3 lightLocal = light.position - scene.mesh->origin;
     glProgramUniform4f(id, program.uniform("uIsoLight"), float(lightLocal.x), float(lightLocal.y),
                        float(lightLocal.z), light.headlight ? 0.f : 1.f);
-    glProgramUniform4f(id, program.uniform("uCentre"), float(mesh.centre.x), float(mesh.centre.y),
-                       float(mesh.centre.z), 0.f);
+    const glm::dvec3& centre = walk.mesh().centre;
+    glProgramUniform4f(id, program.uniform("uCentre"), float(centre.x), float(centre.y), float(centre.z), 0.f);
   }
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboPositions, s.vertices.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboTets, s.cells.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboBoundary, s.boundary.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboVisible, s.visible.id());
-  if (lit) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboGradients, s.gradients.id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboParams, s.uniforms.transferFunction().id());
-  if (!sorted.empty()) glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboIso, s.uniforms.isoSurfaces().id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboPositions, vertices.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboTets, cells.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboBoundary, boundary.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboVisible, visible.id());
+  if (lit) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::ssboGradients, gradients.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboParams, uniforms.transferFunction().id());
+  if (!sorted.empty()) glBindBufferBase(GL_UNIFORM_BUFFER, binding::uboIso, uniforms.isoSurfaces().id());
+  return program;
+}
+
+void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<glm::vec3>& gradients,
+                   std::uint64_t meshVersion, std::uint64_t cullVersion, const RayAt& rayAt, int threads,
+                   const PixelRect& region, ImageRGBA& image, WalkCounters& counters, FrameStats& stats) {
+  State& s = *state_;
+  s.context->makeCurrent();
+  const std::string where = "raycast: --device gpu: " +
+                            (scene.mesh->sourcePath.empty() ? std::string("<memory>") : scene.mesh->sourcePath);
+  s.upload(walk, gradients, meshVersion, cullVersion, where);
+  const Program& program = s.bind(walk, scene, !gradients.empty(), stats);
+  const GLuint id = program.id();
 
   // Chunks of whole rows of the region (at most kChunkPixels; at least one row).
   const int w = region.x1 - region.x0, h = region.y1 - region.y0;
@@ -201,7 +224,7 @@ void GlWalk::trace(const RayWalk& walk, const Scene& scene, const std::vector<gl
     }
     if (list.empty()) list.emplace_back(0u, 0u);
     fits(where + ": a chunk's entry list (" + std::to_string(list.size()) + " x 8 bytes)",
-         bufferBytes(list.size(), 8));
+         bufferBytes(list.size(), 8), s.limits.maxShaderStorageBlockSize);
     entrySeconds += secondsSince(t0);
 
     t0 = Clock::now();
