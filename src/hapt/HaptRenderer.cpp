@@ -173,7 +173,8 @@ double HaptRenderer::Gpu::draw(const HaptConfig& config, const Frame& frame, Fra
         tables.preintegration(mesh, scene.array, scene.tf, axis, stats, scene.interactive);
     const IntegrationTables::Preintegration table =
         usable(last) ? last : tables.preintegration(mesh, scene.array, scene.tf, axis, stats, false);
-    glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(table.axes));
+    const glm::vec4 axes = table.table.shaderAxes();
+    glProgramUniform4fv(program.id(), program.uniform("uPreintAxes"), 1, glm::value_ptr(axes));
     const std::vector<glm::vec2> knots = table.table.shaderKnots(slots);
     glProgramUniform2fv(program.id(), program.uniform("uPreintKnots"), slots, &knots[0].x);
     glBindTextureUnit(binding::texPreint, table.texture.id());

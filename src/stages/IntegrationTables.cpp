@@ -71,7 +71,7 @@ IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMes
                                                                     ppi::ScalarAxis axis, FrameStats& stats,
                                                                     bool mayLag) {
   const PreintKey key{valuesKey(mesh, array), tf, axis};
-  if (preint_.holds(key)) return {preintTexture_, uploaded_->shaderAxes(), *uploaded_};
+  if (preint_.holds(key)) return {preintTexture_, *uploaded_};
   // The data's range (clamping a scalar onto a narrower table would change the segment)
   // and the longest edge (the longest segment through any tet), here on the render
   // thread; the job gets copies of them and of the transfer function.
@@ -99,7 +99,7 @@ IntegrationTables::Preintegration IntegrationTables::preintegration(const TetMes
                           std::to_string(table->scalarSamples()) + "x" + std::to_string(table->lengthSamples()) +
                           " RGBA32F rebuilt in " + std::to_string(table->buildSeconds()) + " s");
   }
-  return {preintTexture_, table->shaderAxes(), *table};
+  return {preintTexture_, *table};
 }
 
 std::size_t IntegrationTables::bytes() const {

@@ -36,8 +36,8 @@ public:
 
   struct Preintegration {
     const GLTexture& texture;
-    glm::vec4 axes;  // the uniform uPreintAxes (ppi::PreintegrationTable::shaderAxes)
-    const ppi::PreintegrationTable& table;  // for its scalar axis's knots (uPreintKnots)
+    // The table the texture holds: its shaderAxes() (uPreintAxes) and knots (uPreintKnots).
+    const ppi::PreintegrationTable& table;
   };
   // The pre-integration table of `tf` for this mesh and array, on scalar axis `axis`. A
   // rebuild is timed as the phase "preint table" (stages/Phase.h) and named in a note.

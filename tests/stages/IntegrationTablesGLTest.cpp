@@ -63,7 +63,7 @@ TEST_P(IntegrationTablesGLTest, ThePreintegrationTableIsRebuiltOnlyWhenItsInputs
         longest = std::max(longest, double(glm::distance(mesh.positions[t[i]], mesh.positions[t[j]])));
   const ScalarRange range = mesh.range(0);
   const ppi::PreintegrationTable expected(tf, range.lo, range.hi, longest);
-  EXPECT_EQ(a.axes, expected.shaderAxes());
+  EXPECT_EQ(a.table.shaderAxes(), expected.shaderAxes());
   std::vector<glm::vec4> texels(expected.texels().size());
   glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(glm::vec4)),
                     texels.data());
