@@ -118,12 +118,14 @@ void RaycastRenderer::cull(const Scene& scene, FrameStats& stats) {
     cullVolume_ = scene.volume;
     cullValid_ = true;
     ++cullVersion_;
+    const bool wasSkipping = visibleMesh_ != nullptr;
     visibleEntries_.reset();
     visibleMesh_.reset();
     if (config_.skipEmpty && culled_ > 0 && !kept.empty()) {
       visibleMesh_ = std::make_unique<raycast::WalkMesh>(mesh_->visiblePart(mesh, visible_));
       visibleEntries_ = std::make_unique<raycast::BoundaryEntries>(*visibleMesh_);
     }
+    if (wasSkipping || visibleMesh_) ++meshVersion_;  // the mesh the walk reads changed
   }
   stats.addPhase("cull", secondsSince(t0));
 }
@@ -186,7 +188,7 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   raycast::WalkSettings settings{scene.isoSurfaces, scene.light, scene.light.position - mesh.origin,
                                  scene.volume, config_.maxOpacity};
   // Skipping empty space, the walk sees only the visible cells (and enters them through
-  // their own faces); the GPU backend uploads that mesh as one more version.
+  // their own faces).
   const bool skipping = visibleMesh_ != nullptr;
   const raycast::RayWalk walk(skipping ? *visibleMesh_ : *mesh_, skipping ? *visibleEntries_ : *entries_, tf,
                               visible_, gradients, std::move(settings));
@@ -203,8 +205,8 @@ ImageRGBA RaycastRenderer::render(const Scene& scene, FrameStats& stats) {
   if (gpu) {
     if (!gl_) gl_ = std::make_unique<raycast::GlWalk>(config_.backend, config_.debug);
     if (!region.empty())
-      gl_->trace(walk, scene, gradients, skipping ? (meshVersion_ << 32) + cullVersion_ : meshVersion_, cullVersion_,
-                 [&rayAt](int x, int y) { return rayAt(x, y); }, threads, region, image, total, stats);
+      gl_->trace(walk, scene, gradients, meshVersion_, cullVersion_, [&rayAt](int x, int y) { return rayAt(x, y); },
+                 threads, region, image, total, stats);
     device += ", " + gl_->description();
   } else {
     device += traceCpu(walk, rayAt, region, threads, image, total, stats);

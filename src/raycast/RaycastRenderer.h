@@ -68,7 +68,8 @@ private:
   std::vector<float> cullIso_;
   bool cullVolume_ = true, cullValid_ = false;
   // The GL compute backend (--device gpu), made on its first frame; what it uploaded is
-  // keyed on these versions of the walk mesh and the cull.
+  // keyed on these versions of the mesh the walk reads (mesh_ or visibleMesh_) and of
+  // the cull.
   std::unique_ptr<raycast::GlWalk> gl_;
   std::uint64_t meshVersion_ = 0, cullVersion_ = 0;
   // Empty-space skipping (RaycastConfig::skipEmpty): the walk mesh of the visible cells
