@@ -17,6 +17,7 @@
 #include "cli/Commands.h"
 #include "core/Error.h"
 #ifdef PTVR_WITH_MPI
+#include "cli/CompositeOption.h"
 #include "mpi/RankRenderer.h"
 #endif
 
@@ -117,11 +118,7 @@ Run addBenchCommand(CLI::App& app) {
   cmd->add_flag("--no-plot", o->noPlot, "Do not run tools/plot_bench.py");
   addBrickOptions(*cmd, o->bricks);
 #ifdef PTVR_WITH_MPI
-  cmd->add_option("--composite", *o->composite,
-                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding "
-                  "(every mode drawn across the ranks; rank 0 renders the references and writes)")
-      ->capture_default_str()
-      ->group("MPI");
+  addCompositeOption(cmd, *o->composite, "every mode drawn across the ranks; rank 0 renders the references and writes");
 #endif
   return [cmd, o]() -> int {
     if (!*cmd) return -1;

@@ -21,6 +21,7 @@
 #include "play/Player.h"
 #include "play/RangeScan.h"
 #ifdef PTVR_WITH_MPI
+#include "cli/CompositeOption.h"
 #include "mpi/RankRenderer.h"
 #endif
 
@@ -171,10 +172,7 @@ Run addPlayCommand(CLI::App& app) {
 
   auto composite = std::make_shared<std::string>("auto");
 #ifdef PTVR_WITH_MPI
-  cmd->add_option("--composite", *composite,
-                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding")
-      ->capture_default_str()
-      ->group("MPI");
+  addCompositeOption(cmd, *composite, "");
 #endif
   return [cmd, view, opt, composite]() -> int {
     if (!*cmd) return -1;

@@ -18,6 +18,7 @@
 #include "render/BrickedRenderer.h"
 #include "render/Counters.h"
 #ifdef PTVR_WITH_MPI
+#include "cli/CompositeOption.h"
 #include "mpi/DistributedRender.h"
 #endif
 #include "scene/BrickCacheBuild.h"
@@ -177,11 +178,7 @@ Run addRenderCommand(CLI::App& app) {
       ->group("Bricks");
   auto composite = std::make_shared<std::string>("auto");
 #ifdef PTVR_WITH_MPI
-  cmd->add_option("--composite", *composite,
-                  "Under mpirun: IceT's single-image compositing strategy, auto|bswap|radixk|radixkr|tree|bswap-folding "
-                  "(every rank draws its bricks; IceT blends the ranks' float images in visibility order)")
-      ->capture_default_str()
-      ->group("MPI");
+  addCompositeOption(cmd, *composite, "every rank draws its bricks; IceT blends the ranks' float images in visibility order");
 #endif
   return [cmd, view, out, progress, cacheDir, composite]() -> int {
     if (!*cmd) return -1;
