@@ -17,6 +17,7 @@
 
 #include "../reference/TestMeshes.h"
 #include "../reference/TestScenes.h"
+#include "../common/StatsChecks.h"
 #include "core/Error.h"
 #include "gl/Context.h"
 #include "image/ImageCompare.h"
@@ -59,16 +60,10 @@ protected:
     for (const char* name : {counter::kRays, counter::kCellSegments, counter::kTransparentSteps,
                              counter::kBoundaryEntries, counter::kBoundaryReentries, counter::kTerminatedRays,
                              counter::kWalkFallbacks, counter::kWalkStepLimits, counter::kPieces, counter::kIsoHits})
-      EXPECT_EQ(counterOf(b, name), counterOf(a, name)) << what << ": " << name;
+      EXPECT_EQ(test::counter(b, name), test::counter(a, name)) << what << ": " << name;
     bool named = false;
     for (const auto& n : b.notes) named = named || n.find("raycast: device gpu (--device gpu), ") == 0;
     EXPECT_TRUE(named) << what << ": no device note";
-  }
-
-  static double counterOf(const FrameStats& stats, const char* name) {
-    for (const auto& [n, v] : stats.counters)
-      if (n == name) return v;
-    return -1;
   }
 };
 
